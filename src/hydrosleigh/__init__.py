@@ -1,0 +1,34 @@
+"""hydrosleigh: rigid bodies in an ideal fluid under nonholonomic constraints.
+
+The hydrodynamic Chaplygin sleigh of Fedorov and Garcia-Naranjo, the Euler--Poincare--Suslov equations on
+se(2)* and se(3)*, and added-inertia tensors of arbitrary shapes.
+"""
+
+from .eps import EPSSystem
+from .errors import (
+    ConstraintError,
+    HydrosleighError,
+    InertiaError,
+    OptionalDependencyError,
+    ScenarioError,
+    ShapeError,
+)
+from .simulate import Trajectory
+from .sleigh import EllipticSleigh, PlanarInertia, PlanarSleigh, RigidSleigh
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "EPSSystem",
+    "EllipticSleigh",
+    "RigidSleigh",
+    "PlanarInertia",
+    "PlanarSleigh",
+    "Trajectory",
+    "HydrosleighError",
+    "InertiaError",
+    "ConstraintError",
+    "ShapeError",
+    "ScenarioError",
+    "OptionalDependencyError",
+]

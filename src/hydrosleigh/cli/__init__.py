@@ -1,0 +1,73 @@
+"""The ``hydrosleigh`` command: argument parsing and printing only, no mathematics.
+
+Each subcommand lives in its own module of this package with a function ``register(subparsers)`` that
+adds its parser and sets ``handler`` to a function ``handler(args) -> int``.
+Exit codes: 0 success, 2 bad input (one line on stderr naming the file and the field), 1 internal error.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import os
+import sys
+
+from ..errors import HydrosleighError, OptionalDependencyError
+
+# Subcommand modules, in the order of `hydrosleigh --help`.
+COMMANDS = ("simulate", "asymptotics")
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # argparse prints usage and exits 2; we want one line
+        print(f"hydrosleigh: error: {message}", file=sys.stderr)
+        raise SystemExit(2)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    from .. import __version__
+
+    parser = _Parser(prog="hydrosleigh", description=__doc__.splitlines()[0])
+    parser.add_argument("--version", action="version", version=f"hydrosleigh {__version__}")
+    subparsers = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    subparsers.required = True
+    for name in COMMANDS:
+        importlib.import_module(f"{__name__}.{name.replace('-', '_')}").register(subparsers)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point of the console script; returns the exit code."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.handler(args) or 0)
+    except (HydrosleighError, OptionalDependencyError) as exc:
+        print(f"hydrosleigh: error: {_one_line(exc)}", file=sys.stderr)
+        return 2
+    except FileNotFoundError as exc:
+        print(f"hydrosleigh: error: {exc.filename}: no such file", file=sys.stderr)
+        return 2
+    except IsADirectoryError as exc:
+        print(f"hydrosleigh: error: {exc.filename}: is a directory, expected a file", file=sys.stderr)
+        return 2
+    except PermissionError as exc:
+        print(f"hydrosleigh: error: {exc.filename}: permission denied", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("hydrosleigh: interrupted", file=sys.stderr)
+        return 130
+    except Exception as exc:  # noqa: BLE001 - the last line of defence: no traceback for users
+        if os.environ.get("HYDROSLEIGH_DEBUG"):
+            raise
+        print(f"hydrosleigh: internal error: {type(exc).__name__}: {_one_line(exc)} "
+              "(set HYDROSLEIGH_DEBUG=1 for a traceback)", file=sys.stderr)
+        return 1
+
+
+def _one_line(exc: BaseException) -> str:
+    return " ".join(str(exc).split())
+
+
+def run() -> None:
+    sys.exit(main())

@@ -1,0 +1,52 @@
+"""Added inertia of an ellipse in an unbounded two-dimensional ideal fluid.
+
+About its centre and in its principal axes (major axis first) the ellipse with semi-axes ``A >= B`` has
+
+.. math::
+    \\mathbb I_F = \\rho\\pi\\,\\operatorname{diag}\\left(\\tfrac{(A^2-B^2)^2}{8},\\; B^2,\\; A^2\\right)
+
+in the (omega, v_major, v_minor) order (Lamb, *Hydrodynamics*, section 72; Newman, *Marine
+Hydrodynamics*, table 4.2; Korotkin, *Added Masses of Ship Structures*, section 2.1).
+
+.. note:: **Discrepancy with the reference paper.** Eq. (E:Added_Inertia_Ellipse_Rot_Axes) gives the
+   rotational entry as ``rho pi (A^2 - B^2)^2 / 4``, twice the value above. The value 1/8 is confirmed
+   independently in ``tests/inertia/test_ellipse.py`` by a boundary-element solution of the Neumann problem
+   and by the flat-plate limit ``rho pi A^4 / 8``. The paper's translational and coupling entries
+   are right.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..transport import transport_planar
+
+
+def ellipse_added_inertia_principal(semi_axes, density: float = 1.0) -> np.ndarray:
+    """The added inertia about the centre in the principal axes (major axis first)."""
+    major, minor = float(semi_axes[0]), float(semi_axes[1])
+    rho_pi = density * np.pi
+    return np.diag([rho_pi * (major**2 - minor**2) ** 2 / 8.0, rho_pi * minor**2, rho_pi * major**2])
+
+
+def ellipse_added_inertia(semi_axes, density: float = 1.0, center=(0.0, 0.0), orientation: float = 0.0):
+    """The added inertia of an ellipse about the body origin, in body axes.
+
+    Parameters
+    ----------
+    semi_axes : (A, B)
+        Semi-axes, the first along the major axis (``A >= B > 0``).
+    density : float
+        Fluid density (per unit area).
+    center : (2,) array
+        Body coordinates of the ellipse's centre.
+    orientation : float
+        Angle, counterclockwise, from the body axis E1 to the major axis. A sleigh's blade angle
+        ``theta`` (from the major axis to E1) is ``-orientation``.
+
+    With the centre at the origin this is eq. (E:Added_Inertia_Ellipse_Rot_Axes) of the reference paper
+    with the rotational entry corrected (see the module note): for ``theta = -orientation``,
+    ``M = rho pi (B^2 cos^2 theta + A^2 sin^2 theta)``, ``Z = rho pi (A^2 - B^2) sin(2 theta) / 2``,
+    ``N = rho pi (A^2 cos^2 theta + B^2 sin^2 theta)``.
+    """
+    return transport_planar(ellipse_added_inertia_principal(semi_axes, density), center, orientation)

@@ -1,0 +1,80 @@
+"""se(3): body velocities ``xi = (omega, V)``, momenta ``mu = (k, p)``, both in R^6.
+
+The bracket is the paper's ``[(w, V), (e, U)] = (w x e, w x U - e x V)``, the matrix commutator of
+:func:`hat`. The coadjoint action gives the Kirchhoff equations (eq. E:Kirchhoff_1_3D)
+``k' = k x omega + p x V``, ``p' = p x omega``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+DIM = 6
+
+
+def skew(w: np.ndarray) -> np.ndarray:
+    """The 3x3 skew matrix with ``skew(w) @ u == cross(w, u)``."""
+    w = np.asarray(w, dtype=np.float64)
+    out = np.zeros(w.shape[:-1] + (3, 3))
+    out[..., 0, 1] = -w[..., 2]
+    out[..., 0, 2] = w[..., 1]
+    out[..., 1, 0] = w[..., 2]
+    out[..., 1, 2] = -w[..., 0]
+    out[..., 2, 0] = -w[..., 1]
+    out[..., 2, 1] = w[..., 0]
+    return out
+
+
+def hat(xi: np.ndarray) -> np.ndarray:
+    """The 4x4 matrix of ``xi = (omega, V)``."""
+    xi = np.asarray(xi, dtype=np.float64)
+    out = np.zeros(xi.shape[:-1] + (4, 4))
+    out[..., :3, :3] = skew(xi[..., :3])
+    out[..., :3, 3] = xi[..., 3:]
+    return out
+
+
+def vee(matrix: np.ndarray) -> np.ndarray:
+    """Inverse of :func:`hat`."""
+    matrix = np.asarray(matrix, dtype=np.float64)
+    w = np.stack([matrix[..., 2, 1], matrix[..., 0, 2], matrix[..., 1, 0]], axis=-1)
+    return np.concatenate([w, matrix[..., :3, 3]], axis=-1)
+
+
+def bracket(xi: np.ndarray, eta: np.ndarray) -> np.ndarray:
+    """``[(w, V), (e, U)] = (w x e, w x U - e x V)``."""
+    xi = np.asarray(xi, dtype=np.float64)
+    eta = np.asarray(eta, dtype=np.float64)
+    w, v = xi[..., :3], xi[..., 3:]
+    e, u = eta[..., :3], eta[..., 3:]
+    return np.concatenate([np.cross(w, e), np.cross(w, u) - np.cross(e, v)], axis=-1)
+
+
+def ad(xi: np.ndarray) -> np.ndarray:
+    """Matrix of ``ad_xi`` acting on column vectors."""
+    xi = np.asarray(xi, dtype=np.float64)
+    out = np.zeros((6, 6))
+    out[:3, :3] = skew(xi[:3])
+    out[3:, 3:] = skew(xi[:3])
+    out[3:, :3] = skew(xi[3:])
+    return out
+
+
+def ad_star(xi: np.ndarray, mu: np.ndarray) -> np.ndarray:
+    """``ad*_xi mu = (k x omega + p x V, p x omega)`` (eq. E:Kirchhoff_1_3D of the reference paper)."""
+    xi = np.asarray(xi, dtype=np.float64)
+    mu = np.asarray(mu, dtype=np.float64)
+    w, v = xi[..., :3], xi[..., 3:]
+    k, p = mu[..., :3], mu[..., 3:]
+    return np.concatenate([np.cross(k, w) + np.cross(p, v), np.cross(p, w)], axis=-1)
+
+
+def trace_form(xi: np.ndarray) -> float:
+    """``trace(ad_xi)``; zero because SE(3) is unimodular."""
+    return float(np.trace(ad(xi)))
+
+
+def reconstruction_rhs(rotation: np.ndarray, xi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``R' = R hat(omega)``, ``x' = R V`` (eq. E:Reconstruction_Equations)."""
+    xi = np.asarray(xi, dtype=np.float64)
+    return rotation @ skew(xi[:3]), rotation @ xi[3:]
