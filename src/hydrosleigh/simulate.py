@@ -1,0 +1,239 @@
+"""The Trajectory type and the numerical integration of EPS systems with reconstruction.
+
+The momentum equations of :class:`~hydrosleigh.eps.EPSSystem` are integrated together with the
+reconstruction ``g^-1 g' = hat(xi)`` (eq. E:Reconstruction_Equations; in the plane
+eq. E:Reconstruction_Equations_2D) by SciPy's ``solve_ivp`` or one of its step-by-step solvers.
+Initial data are given at ``t = 0``; a time grid may extend to negative times, which are reached by
+integrating backwards.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.integrate
+
+from ._validate import finite_float, time_grid
+from .errors import HydrosleighError
+from .lie import se2, se3
+
+_PROJECTABLE = ("RK23", "RK45", "DOP853")
+_METHODS = ("RK23", "RK45", "DOP853", "Radau", "BDF", "LSODA")
+
+
+@dataclass(frozen=True, eq=False)
+class Trajectory:
+    """Samples of a motion at the times ``t``.
+
+    Attributes
+    ----------
+    t : (N,) array
+    xi, mu : (N, dim) arrays
+        Body velocities and momenta.
+    multipliers : (N, n_constraints) array
+        The Lagrange multipliers (the constraint reaction).
+    orientation : (N,) array of angles ``phi`` (se(2)) or (N, 3, 3) rotation matrices body -> space (se(3)).
+    position : (N, 2) or (N, 3) array
+        Spatial coordinates of the body frame's origin.
+    energy : (N,) array
+    constraint_residual : (N, n_constraints) array of ``<nu_i, xi>``.
+    method : str
+        How the samples were computed ("exact" or the SciPy method's name).
+    """
+
+    t: np.ndarray
+    xi: np.ndarray
+    mu: np.ndarray
+    multipliers: np.ndarray
+    orientation: np.ndarray
+    position: np.ndarray
+    energy: np.ndarray
+    constraint_residual: np.ndarray
+    method: str
+
+    # planar names of DESIGN.md
+    @property
+    def omega(self) -> np.ndarray:
+        return self.xi[:, 0] if self.xi.shape[1] == 3 else self.xi[:, :3]
+
+    @property
+    def v1(self) -> np.ndarray:
+        return self.xi[:, 1]
+
+    @property
+    def v2(self) -> np.ndarray:
+        return self.xi[:, 2]
+
+    @property
+    def phi(self) -> np.ndarray:
+        if self.orientation.ndim != 1:
+            raise AttributeError("phi is defined for planar trajectories only; use orientation")
+        return self.orientation
+
+    @property
+    def x(self) -> np.ndarray:
+        return self.position[:, 0]
+
+    @property
+    def y(self) -> np.ndarray:
+        return self.position[:, 1]
+
+    @property
+    def energy_drift(self) -> float:
+        """Largest relative deviation of the energy from its value at the first sample."""
+        reference = self.energy[0]
+        scale = abs(reference) if reference != 0.0 else 1.0
+        return float(np.max(np.abs(self.energy - reference)) / scale)
+
+    @property
+    def max_constraint_residual(self) -> float:
+        return float(np.max(np.abs(self.constraint_residual))) if self.constraint_residual.size else 0.0
+
+
+def _state_layout(system):
+    """Pack/unpack helpers for the ODE state ``(mu, configuration)``."""
+    dim = system.dim
+    if system.algebra.name == "se2":
+
+        def rhs(_t, y):
+            mu = y[:3]
+            xi = system.velocity(mu)
+            return np.concatenate([system.vector_field(mu), se2.reconstruction_rhs(y[3:6], xi)])
+
+        def initial(mu0, orientation0, position0):
+            return np.concatenate([mu0, [orientation0], position0])
+
+        def split(states):
+            return states[:, :3], states[:, 3], states[:, 4:6]
+
+        def tidy(y):
+            return y
+
+        return rhs, initial, split, tidy
+
+    def rhs(_t, y):
+        mu = y[:dim]
+        xi = system.velocity(mu)
+        rotation = y[6:15].reshape(3, 3)
+        d_rotation, d_position = se3.reconstruction_rhs(rotation, xi)
+        return np.concatenate([system.vector_field(mu), d_rotation.ravel(), d_position])
+
+    def initial(mu0, orientation0, position0):
+        return np.concatenate([mu0, np.asarray(orientation0, dtype=np.float64).ravel(), position0])
+
+    def split(states):
+        return states[:, :6], states[:, 6:15].reshape(-1, 3, 3), states[:, 15:18]
+
+    def tidy(y):
+        # nearest rotation matrix (polar decomposition) keeps R in SO(3) when projecting
+        u, _, vt = np.linalg.svd(y[6:15].reshape(3, 3))
+        y = y.copy()
+        y[6:15] = (u @ vt).ravel()
+        return y
+
+    return rhs, initial, split, tidy
+
+
+def _integrate_one_way(rhs, y0, targets, method, rtol, atol, project):
+    """States at ``targets`` (sorted away from 0, all of one sign) integrating from ``t = 0``."""
+    if targets.size == 0:
+        return np.empty((0, y0.size))
+    t_end = float(targets[-1])
+    if project is None:
+        sol = scipy.integrate.solve_ivp(
+            rhs, (0.0, t_end), y0, method=method, t_eval=targets, rtol=rtol, atol=atol
+        )
+        if not sol.success:
+            raise HydrosleighError(f"integration failed: {sol.message}")
+        return sol.y.T
+    solver = getattr(scipy.integrate, method)(rhs, 0.0, y0, t_end, rtol=rtol, atol=atol)
+    out = np.empty((targets.size, y0.size))
+    filled = 0
+    direction = np.sign(t_end)
+    while filled < targets.size:
+        message = solver.step()
+        if solver.status == "failed":
+            raise HydrosleighError(f"integration failed: {message}")
+        interpolant = solver.dense_output()
+        while filled < targets.size and direction * (targets[filled] - solver.t) <= 0.0:
+            out[filled] = project(interpolant(targets[filled]))
+            filled += 1
+        solver.y = project(solver.y)
+        solver.f = rhs(solver.t, solver.y)
+    return out
+
+
+def integrate(
+    system,
+    xi0,
+    t,
+    *,
+    orientation0=None,
+    position0=None,
+    method: str = "DOP853",
+    rtol: float = 1e-10,
+    atol: float = 1e-12,
+    project: bool = False,
+) -> Trajectory:
+    """Integrate an :class:`~hydrosleigh.eps.EPSSystem` from the body velocity ``xi0`` at ``t = 0``.
+
+    Parameters
+    ----------
+    system : EPSSystem
+    xi0 : (dim,) array
+        Initial body velocity; one that violates the constraints is rejected with its residual.
+    t : (N,) array
+        Strictly increasing output times; negative times are reached by integrating backwards.
+    orientation0, position0
+        Initial configuration: ``phi0`` and ``(x0, y0)`` in the plane, a 3x3 rotation and ``x0`` in space
+        (identity/zero by default).
+    method, rtol, atol
+        SciPy ``solve_ivp`` method and tolerances.
+    project : bool
+        After each step, project the momentum back onto the constraint subspace and the initial energy
+        level (explicit Runge--Kutta methods only), and the rotation back onto SO(3).
+    """
+    if method not in _METHODS:
+        raise HydrosleighError(f"method must be one of {', '.join(_METHODS)}, got {method!r}")
+    if project and method not in _PROJECTABLE:
+        raise HydrosleighError(f"project=True needs an explicit Runge-Kutta method ({', '.join(_PROJECTABLE)})")
+    rtol = finite_float(rtol, "rtol", positive=True)
+    atol = finite_float(atol, "atol", positive=True)
+    t = time_grid(t)
+    xi0 = system.check_initial_velocity(xi0)
+    planar = system.algebra.name == "se2"
+    if orientation0 is None:
+        orientation0 = 0.0 if planar else np.eye(3)
+    if position0 is None:
+        position0 = np.zeros(2 if planar else 3)
+    rhs, initial, split, tidy = _state_layout(system)
+    mu0 = system.momentum(xi0)
+    y0 = initial(mu0, orientation0, np.asarray(position0, dtype=np.float64))
+    energy0 = float(system.energy(mu0))
+    dim = system.dim
+    projector = None
+    if project:
+
+        def projector(y):
+            y = tidy(y)
+            y[:dim] = system.project(y[:dim], energy0)
+            return y
+
+    forward = _integrate_one_way(rhs, y0, t[t > 0.0], method, rtol, atol, projector)
+    backward = _integrate_one_way(rhs, y0, t[t < 0.0][::-1], method, rtol, atol, projector)[::-1]
+    at_zero = y0[None, :] if np.any(t == 0.0) else np.empty((0, y0.size))
+    states = np.concatenate([backward, at_zero, forward])
+    mu, orientation, position = split(states)
+    xi = system.velocity(mu)
+    return Trajectory(
+        t=t,
+        xi=xi,
+        mu=mu,
+        multipliers=system.multipliers(mu),
+        orientation=orientation,
+        position=position,
+        energy=system.energy(mu),
+        constraint_residual=system.constraint_residual(xi),
+        method=method,
+    )

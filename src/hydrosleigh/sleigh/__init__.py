@@ -1,0 +1,20 @@
+"""The planar hydrodynamic Chaplygin sleigh (sections 3 and 4 of the reference paper)."""
+
+from .asymptotics import Asymptotics, center_distance, limit_radius
+from .explicit import ExplicitSolution, explicit_solution, solution_constants
+from .geometry import EllipticSleigh, RigidSleigh
+from .planar import PlanarSleigh
+from .planar_inertia import PlanarInertia
+
+__all__ = [
+    "Asymptotics",
+    "EllipticSleigh",
+    "ExplicitSolution",
+    "PlanarInertia",
+    "PlanarSleigh",
+    "RigidSleigh",
+    "center_distance",
+    "explicit_solution",
+    "limit_radius",
+    "solution_constants",
+]

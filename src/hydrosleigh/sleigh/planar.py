@@ -1,0 +1,169 @@
+"""The planar hydrodynamic Chaplygin sleigh: reduced equations, equilibria, explicit motion."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from .._validate import finite_float, time_grid
+from ..errors import HydrosleighError
+from ..simulate import Trajectory
+from .asymptotics import Asymptotics, asymptotic_data
+from .explicit import TRANSITION, ExplicitSolution, explicit_solution
+from .planar_inertia import PlanarInertia
+
+from .trajectory import T_CUT, exact_configuration
+
+_BLADE = np.array([0.0, 0.0, 1.0])
+
+
+@dataclass(frozen=True)
+class PlanarSleigh:
+    """The reduced sleigh of section 3 of the reference paper for a total tensor ``inertia``.
+
+    ``inertia`` is a :class:`PlanarInertia` or a symmetric positive-definite 3x3 matrix.
+    """
+
+    inertia: PlanarInertia
+
+    def __post_init__(self):
+        if not isinstance(self.inertia, PlanarInertia):
+            object.__setattr__(self, "inertia", PlanarInertia.from_matrix(self.inertia))
+
+    # -- reduced equations ---------------------------------------------------------------------------
+    def reduced_rhs(self, omega, v1):
+        """Eq. (E:Working_Hydro_Sleigh_Equations):
+
+        .. math::
+            \\dot\\omega = \\tfrac1D (L_1\\omega + Zv_1)(L_2\\omega - Mv_1), \\qquad
+            \\dot v_1 = \\tfrac1D (L_1\\omega + Zv_1)(J\\omega - L_2v_1).
+
+        Checked against the EPS engine and a Lagrange--d'Alembert derivation in the tests.
+        """
+        I = self.inertia
+        factor = (I.L1 * np.asarray(omega) + I.Z * np.asarray(v1)) / I.D
+        return factor * (I.L2 * omega - I.M * v1), factor * (I.J * omega - I.L2 * v1)
+
+    def energy(self, omega, v1):
+        """``H = 1/2 (J omega^2 + M v1^2 - 2 L2 omega v1)`` (section 3)."""
+        I = self.inertia
+        omega, v1 = np.asarray(omega), np.asarray(v1)
+        return 0.5 * (I.J * omega**2 + I.M * v1**2 - 2.0 * I.L2 * omega * v1)
+
+    def poisson_bracket(self, grad_f, grad_g, omega, v1):
+        """The bracket of the paper's Remark, from the gradients ``(dF/domega, dF/dv1)``:
+
+        .. math:: \\{F, G\\} = -\\tfrac1D (L_1\\omega + Zv_1)(F_\\omega G_{v_1} - F_{v_1} G_\\omega).
+
+        With it the reduced equations are ``x' = {x, H}``.
+        """
+        I = self.inertia
+        factor = -(I.L1 * omega + I.Z * v1) / I.D
+        return factor * (grad_f[0] * grad_g[1] - grad_f[1] * grad_g[0])
+
+    def equilibrium_line(self, s):
+        """Points ``(omega, v1) = s (-Z, L1)`` of the line ``L1 omega + Z v1 = 0``; ``s > 0`` is stable."""
+        s = np.asarray(s, dtype=np.float64)
+        return -self.inertia.Z * s, self.inertia.L1 * s
+
+    def linearization(self, s) -> np.ndarray:
+        """Jacobian of the reduced field at the equilibrium ``s (-Z, L1)``."""
+        I = self.inertia
+        omega, v1 = self.equilibrium_line(s)
+        rows = np.array([I.L2 * omega - I.M * v1, I.J * omega - I.L2 * v1]) / I.D
+        return np.outer(rows, [I.L1, I.Z])
+
+    def equilibrium_eigenvalue(self, s) -> float:
+        """The nonzero eigenvalue at ``s (-Z, L1)``: ``-s E / D``.
+
+        .. note:: **Discrepancy with the reference paper.** Proposition 3.2 states ``-s E``; the
+           linearisation of eq. (E:Working_Hydro_Sleigh_Equations) carries the factor ``1/D``, which the
+           paper's matrix drops, and its proof parametrises the line with the opposite sign
+           (``v1 = -L1 s``, ``omega = Z s``) to its statement. With the statement's parametrisation the
+           eigenvalue is ``-s E / D``: ``s > 0`` stable, as stated. Checked against the numerical
+           Jacobian in the tests.
+        """
+        return -float(s) * self.inertia.E / self.inertia.D
+
+    def has_invariant_measure(self) -> bool:
+        """Smooth invariant measure iff ``L1 = Z = 0`` (Proposition in section 3)."""
+        return self.inertia.L1 == 0.0 and self.inertia.Z == 0.0
+
+    # -- motion -------------------------------------------------------------------------------------
+    def solution(self, omega0, v10, phi0: float = 0.0) -> ExplicitSolution:
+        """The explicit solution (eqs. sol, pars, phi's) through ``(omega0, v10)`` at ``t = 0``."""
+        return explicit_solution(
+            self.inertia,
+            finite_float(omega0, "omega0"),
+            finite_float(v10, "v10"),
+            finite_float(phi0, "phi0"),
+        )
+
+    def engine(self):
+        """The generic EPS system of this sleigh (se(2), constraint ``v2 = 0``)."""
+        from ..eps import EPSSystem
+
+        return EPSSystem.planar_sleigh(self.inertia.matrix)
+
+    def trajectory(self, omega0, v10, t, phi0=0.0, x0=0.0, y0=0.0, method="exact", **options) -> Trajectory:
+        """The motion sampled at ``t`` from the state at ``t = 0``.
+
+        ``method="exact"`` uses the explicit solution and quadrature (positions exact to ~1e-12 of the
+        length scale); ``method="numeric"`` integrates the EPS equations with the core engine
+        (``options`` go to :func:`hydrosleigh.simulate.integrate`).
+        """
+        t = time_grid(t)
+        x0, y0 = finite_float(x0, "x0"), finite_float(y0, "y0")
+        if method == "numeric":
+            return self.engine().simulate(
+                [finite_float(omega0, "omega0"), finite_float(v10, "v10"), 0.0], t,
+                orientation0=finite_float(phi0, "phi0"), position0=[x0, y0], **options,
+            )
+        if method != "exact":
+            raise HydrosleighError(f"method must be 'exact' or 'numeric', got {method!r}")
+        if options:
+            raise HydrosleighError(f"unknown options for method='exact': {', '.join(sorted(options))}")
+        sol = self.solution(omega0, v10, phi0)
+        omega, v1 = sol.omega(t), sol.v1(t)
+        phi, x, y = exact_configuration(sol, t, x0, y0)
+        xi = np.stack([omega, v1, np.zeros_like(omega)], axis=1)
+        engine = self.engine()
+        mu = engine.momentum(xi)
+        return Trajectory(
+            t=t, xi=xi, mu=mu, multipliers=engine.multipliers(mu), orientation=phi,
+            position=np.stack([x, y], axis=1), energy=np.full(t.shape, sol.energy),
+            constraint_residual=np.zeros((t.size, 1)), method="exact",
+        )
+
+    # -- asymptotic data ------------------------------------------------------------------------------
+    def asymptotics(self, omega0=None, v10=None, phi0=0.0, x0=0.0, y0=0.0) -> Asymptotics:
+        """Asymptotic data (the JSON contract of DESIGN.md); with initial data also ``energy, A, sigma``,
+        the signed turning angle and the two limit centres in the plane (past, future)."""
+        data = asymptotic_data(self.inertia)
+        if (omega0 is None) != (v10 is None):
+            raise HydrosleighError("asymptotics: give both omega0 and v10, or neither")
+        if omega0 is None:
+            return Asymptotics(**data)
+        sol = self.solution(omega0, v10, phi0)
+        data.update(energy=sol.energy, A=sol.A, sigma=sol.sigma, regime=sol.regime, time_shift=sol.time_shift)
+        if sol.regime == TRANSITION:
+            if data["turning_angle"] is not None:
+                data["turning_angle"] = sol.sigma * sol.c1 * np.pi
+            if self.inertia.Z != 0.0:
+                data["limit_centers"] = self._limit_centers(sol, x0, y0)
+        return Asymptotics(**data)
+
+    def _limit_centers(self, sol: ExplicitSolution, x0: float, y0: float):
+        """Positions of C for ``t -> -inf`` and ``t -> +inf`` (the centres of the limit circles)."""
+        past, future = -(T_CUT + 1.0 - sol.tau0) / sol.A, (T_CUT + 1.0 - sol.tau0) / sol.A
+        phi, x, y = exact_configuration(sol, np.array([past, future]), x0, y0)
+        offset = -self.inertia.L1 / self.inertia.Z
+        centres = np.stack([x - offset * np.sin(phi), y + offset * np.cos(phi)], axis=1)
+        return tuple(tuple(float(v) for v in row) for row in centres)
+
+    def with_inertia(self, **changes) -> PlanarSleigh:
+        return PlanarSleigh(replace(self.inertia, **changes))
+
+
+
