@@ -1,0 +1,98 @@
+"""``hydrosleigh simulate [SCENARIO] [--out DIR] [--method exact|numeric]``."""
+
+from __future__ import annotations
+
+import io
+from pathlib import Path
+
+import numpy as np
+
+from .._atomic import atomic_write_text
+from ..scenario import load_scenario
+from ._common import dumps, fmt
+
+
+def register(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "simulate", help="simulate a scenario (default: the built-in elliptic sleigh)",
+        description="Simulate a sleigh; write trajectory.csv, summary.json and trajectory.png to DIR.",
+    )
+    parser.add_argument("scenario", nargs="?", help="scenario TOML file (default: the built-in example)")
+    parser.add_argument("--out", default="hydrosleigh-out", metavar="DIR",
+                        help="output directory (default: ./hydrosleigh-out)")
+    parser.add_argument("--method", choices=("exact", "numeric"), default="exact",
+                        help="exact: closed form + quadrature (default); numeric: EPS integration")
+    parser.add_argument("--no-plot", action="store_true", help="do not write trajectory.png")
+    parser.set_defaults(handler=run)
+
+
+def trajectory_csv(trajectory) -> str:
+    table = np.column_stack([trajectory.t, trajectory.omega, trajectory.v1, trajectory.phi,
+                             trajectory.x, trajectory.y])
+    buffer = io.StringIO()
+    np.savetxt(buffer, table, delimiter=",", header="t,omega,v1,phi,x,y", comments="", fmt="%.17g")
+    return buffer.getvalue()
+
+
+def summary(scenario, trajectory, asymptotics) -> dict:
+    return {
+        "source": scenario.source,
+        "method": trajectory.method,
+        "samples": int(trajectory.t.size),
+        "t_start": float(trajectory.t[0]),
+        "t_stop": float(trajectory.t[-1]),
+        "energy": float(trajectory.energy[0]),
+        "energy_drift": trajectory.energy_drift,
+        "constraint_drift": trajectory.max_constraint_residual,
+        "final_state": {"omega": trajectory.omega[-1], "v1": trajectory.v1[-1], "phi": trajectory.phi[-1],
+                        "x": trajectory.x[-1], "y": trajectory.y[-1]},
+        "asymptotics": asymptotics.as_dict(),
+    }
+
+
+def describe(scenario, trajectory, asymptotics) -> str:
+    a = asymptotics
+    lines = [
+        f"hydrosleigh simulate: {scenario.source} ({trajectory.method}, {trajectory.t.size} samples, "
+        f"t in [{fmt(trajectory.t[0])}, {fmt(trajectory.t[-1])}])",
+        f"  total inertia: J={fmt(a.J)} L1={fmt(a.L1)} L2={fmt(a.L2)} M={fmt(a.M)} N={fmt(a.N)} Z={fmt(a.Z)}",
+        f"  energy {fmt(trajectory.energy[0])}, drift {trajectory.energy_drift:.2e}, "
+        f"constraint residual {trajectory.max_constraint_residual:.2e}",
+    ]
+    if a.radius is not None and a.regime == "transition":
+        past, future = a.limit_centers
+        lines += [
+            f"  t -> -inf: {a.past_rotation} circle, radius {fmt(a.radius)}, centre {fmt(past)}",
+            f"  t -> +inf: {a.limit_rotation} circle, radius {fmt(a.radius)}, centre {fmt(future)}",
+            f"  distance between the centres {fmt(a.center_distance)} (Theorem 4.2)",
+        ]
+    elif a.Z == 0.0 and a.L1 != 0.0 and a.regime == "transition":
+        lines.append(f"  limit motions are straight lines; turning angle {fmt(a.turning_angle)} rad, "
+                     f"{a.loops} loop(s)")
+    else:
+        lines.append(f"  uniform motion ({a.regime}): omega={fmt(trajectory.omega[0])}, v1={fmt(trajectory.v1[0])}")
+    return "\n".join(lines)
+
+
+def run(args) -> int:
+    scenario = load_scenario(args.scenario)
+    trajectory = scenario.trajectory(method=args.method)
+    asymptotics = scenario.asymptotics()
+    out = Path(args.out)
+    atomic_write_text(out / "trajectory.csv", trajectory_csv(trajectory))
+    atomic_write_text(out / "summary.json", dumps(summary(scenario, trajectory, asymptotics)))
+    written = ["trajectory.csv", "summary.json"]
+    if not args.no_plot:
+        written += write_picture(trajectory, asymptotics, out)
+    print(describe(scenario, trajectory, asymptotics))
+    print(f"  wrote {', '.join(str(out / name) for name in written)}")
+    return 0
+
+
+def write_picture(trajectory, asymptotics, out: Path) -> list[str]:
+    try:
+        from ..plots import save_trajectory_png
+    except ImportError:
+        return []
+    save_trajectory_png(trajectory, asymptotics, out / "trajectory.png")
+    return ["trajectory.png"]

@@ -1,0 +1,292 @@
+"""TOML scenario files -> validated library objects (the format of DESIGN.md).
+
+A scenario gives the sleigh either by its total tensor (``[inertia]`` with ``J L1 L2 M N Z``) or by its
+geometry (``[body]``, optionally ``[shape]`` and ``[fluid]``), and optionally the initial state
+(``[initial]``: ``omega``, ``v1`` required, ``phi``, ``x``, ``y`` default 0) and the time grid
+(``[time]``: ``start``, ``stop``, ``samples``). Unknown tables and keys are errors. Without ``[time]`` the
+grid spans the transition: ``T = A t + tau0`` from -12 to 12 (``sech 12 = 1e-5``), 1001 samples.
+Every error names the file and the field (``ScenarioError``).
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+
+from .errors import HydrosleighError, ScenarioError
+from .sleigh import EllipticSleigh, PlanarInertia, PlanarSleigh, RigidSleigh
+from .sleigh.explicit import TRANSITION
+
+BUILTIN_SOURCE = "built-in example"
+DEFAULT_SAMPLES = 1001
+DEFAULT_HALF_SPAN_T = 12.0
+
+_TABLES = {
+    "fluid": {"density"},
+    "body": {"mass", "inertia", "center_of_mass"},
+    "shape": None,  # keys depend on the kind
+    "inertia": {"J", "L1", "L2", "M", "N", "Z"},
+    "initial": {"omega", "v1", "phi", "x", "y"},
+    "time": {"start", "stop", "samples"},
+}
+_ELLIPSE_KEYS = {"kind", "semi_axes", "center", "blade_angle"}
+
+
+@dataclass(frozen=True)
+class Initial:
+    """The state at ``t = 0``."""
+
+    omega: float
+    v1: float
+    phi: float = 0.0
+    x: float = 0.0
+    y: float = 0.0
+
+
+@dataclass(frozen=True, eq=False)
+class Scenario:
+    """A validated scenario.
+
+    Attributes
+    ----------
+    source : str
+        The file it came from, or ``"built-in example"``.
+    sleigh : PlanarSleigh
+    geometry : EllipticSleigh | RigidSleigh | None
+        ``None`` when the total tensor was given directly.
+    initial : Initial | None
+    times : numpy array | None
+        The time grid (the default grid when ``[time]`` is absent and initial data are given).
+    data : dict
+        The parsed TOML.
+    """
+
+    source: str
+    sleigh: PlanarSleigh
+    geometry: object
+    initial: Initial | None
+    times: np.ndarray | None
+    data: dict = field(repr=False)
+
+    @property
+    def inertia(self) -> PlanarInertia:
+        return self.sleigh.inertia
+
+    def require_initial(self) -> Initial:
+        if self.initial is None:
+            raise ScenarioError("missing table [initial] (omega and v1 are needed to simulate)",
+                                source=self.source, field="initial")
+        return self.initial
+
+    def trajectory(self, method: str = "exact", **options):
+        initial = self.require_initial()
+        return self.sleigh.trajectory(initial.omega, initial.v1, self.times, initial.phi, initial.x,
+                                      initial.y, method=method, **options)
+
+    def asymptotics(self):
+        if self.initial is None:
+            return self.sleigh.asymptotics()
+        i = self.initial
+        return self.sleigh.asymptotics(i.omega, i.v1, i.phi, i.x, i.y)
+
+
+# -- reading -------------------------------------------------------------------------------------
+def load_scenario(path: str | Path | None = None) -> Scenario:
+    """Read and validate a scenario file; ``None`` gives the built-in example."""
+    if path is None:
+        text = resources.files("hydrosleigh").joinpath("data/example.toml").read_text(encoding="utf-8")
+        source = BUILTIN_SOURCE
+    else:
+        source = str(path)
+        path = Path(path)
+        if path.is_dir():
+            raise ScenarioError("is a directory, expected a TOML file", source=source)
+        if not path.exists():
+            raise ScenarioError("no such file", source=source)
+        try:
+            text = path.read_text(encoding="utf-8")
+        except (OSError, UnicodeDecodeError) as exc:
+            raise ScenarioError(f"cannot be read: {exc}", source=source) from exc
+    return scenario_from_mapping(parse_toml(text, source), source)
+
+
+def parse_toml(text: str, source: str) -> dict:
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ScenarioError(f"malformed TOML: {exc}", source=source) from exc
+
+
+def scenario_from_mapping(data: dict, source: str = "<scenario>") -> Scenario:
+    """Build a :class:`Scenario` from a parsed TOML mapping, validating every key."""
+    reader = _Reader(source)
+    reader.check_tables(data)
+    sleigh, geometry = reader.sleigh(data)
+    initial = reader.initial(data.get("initial"))
+    times = reader.times(data.get("time"), sleigh, initial)
+    return Scenario(source=source, sleigh=sleigh, geometry=geometry, initial=initial, times=times, data=data)
+
+
+class _Reader:
+    """Validation helpers that know the source file, so every error names file and field."""
+
+    def __init__(self, source: str):
+        self.source = source
+
+    def error(self, field_name: str, message: str) -> ScenarioError:
+        return ScenarioError(message, source=self.source, field=field_name)
+
+    def check_tables(self, data: dict) -> None:
+        for name, value in data.items():
+            if name not in _TABLES:
+                raise self.error(name, f"unknown table or key (expected one of {', '.join(_TABLES)})")
+            if not isinstance(value, dict):
+                raise self.error(name, "must be a table, e.g. [" + name + "]")
+            allowed = _TABLES[name]
+            if allowed is not None:
+                for key in value:
+                    if key not in allowed:
+                        raise self.error(f"{name}.{key}", f"unknown key (allowed: {', '.join(sorted(allowed))})")
+        if "inertia" in data and any(t in data for t in ("body", "shape", "fluid")):
+            raise self.error("inertia", "give either [inertia] or the geometry ([body], [shape], [fluid]), not both")
+        if "inertia" not in data and "body" not in data:
+            raise self.error("body", "missing: give the geometry ([body], [shape], [fluid]) or [inertia]")
+        if "fluid" in data and "shape" not in data:
+            raise self.error("shape", "missing: [fluid] needs a [shape] to compute the added inertia")
+
+    def number(self, table: dict, table_name: str, key: str, default=None, *, positive=False,
+               nonnegative=False) -> float:
+        name = f"{table_name}.{key}"
+        if key not in table:
+            if default is None:
+                raise self.error(name, "missing")
+            return default
+        value = table[key]
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            raise self.error(name, f"must be a number, got {_type_name(value)}")
+        value = float(value)
+        if not math.isfinite(value):
+            raise self.error(name, f"must be finite, got {value}")
+        if positive and value <= 0.0:
+            raise self.error(name, f"must be positive, got {value}")
+        if nonnegative and value < 0.0:
+            raise self.error(name, f"must be non-negative, got {value}")
+        return value
+
+    def pair(self, table: dict, table_name: str, key: str, default=None) -> tuple[float, float]:
+        name = f"{table_name}.{key}"
+        if key not in table:
+            if default is None:
+                raise self.error(name, "missing")
+            return default
+        value = table[key]
+        if not isinstance(value, list) or len(value) != 2:
+            raise self.error(name, f"must be an array of two numbers, got {value!r}")
+        wrapped = {"0": value[0], "1": value[1]}
+        return (self.number(wrapped, name, "0"), self.number(wrapped, name, "1"))
+
+    # -- tables ----------------------------------------------------------------------------------
+    def sleigh(self, data: dict):
+        try:
+            if "inertia" in data:
+                table = data["inertia"]
+                values = {k: self.number(table, "inertia", k) for k in ("J", "L1", "L2", "M", "N", "Z")}
+                return PlanarSleigh(PlanarInertia(**values)), None
+            geometry = self.geometry(data)
+            return PlanarSleigh(geometry.total_inertia()), geometry
+        except ScenarioError:
+            raise
+        except HydrosleighError as exc:
+            table = "inertia" if "inertia" in data else "body"
+            raise self.error(table, str(exc)) from exc
+
+    def geometry(self, data: dict):
+        body = data["body"]
+        mass = self.number(body, "body", "mass", positive=True)
+        inertia = self.number(body, "body", "inertia", positive=True)
+        com = self.pair(body, "body", "center_of_mass", default=(0.0, 0.0))
+        density = self.number(data.get("fluid", {}), "fluid", "density", default=1.0, nonnegative=True)
+        shape = data.get("shape")
+        if shape is None:
+            return RigidSleigh(mass, inertia, com, shape=None, density=0.0)
+        kind = shape.get("kind")
+        if kind is None:
+            raise self.error("shape.kind", "missing (e.g. kind = \"ellipse\")")
+        if kind == "ellipse":
+            return self.ellipse(shape, mass, inertia, com, density)
+        return RigidSleigh(mass, inertia, com, shape=self.other_shape(shape), density=density)
+
+    def ellipse(self, shape, mass, inertia, com, density):
+        for key in shape:
+            if key not in _ELLIPSE_KEYS:
+                raise self.error(f"shape.{key}", f"unknown key for an ellipse (allowed: {', '.join(sorted(_ELLIPSE_KEYS))})")
+        semi_axes = self.pair(shape, "shape", "semi_axes")
+        if semi_axes[1] <= 0.0 or semi_axes[0] <= 0.0:
+            raise self.error("shape.semi_axes", f"must be positive, got {list(semi_axes)}")
+        if semi_axes[0] < semi_axes[1]:
+            raise self.error("shape.semi_axes", f"need A >= B (major axis first), got {list(semi_axes)}")
+        return EllipticSleigh(
+            semi_axes=semi_axes, mass=mass, inertia=inertia, center_of_mass=com,
+            blade_angle=self.number(shape, "shape", "blade_angle", default=0.0),
+            center=self.pair(shape, "shape", "center", default=(0.0, 0.0)), density=density,
+        )
+
+    def other_shape(self, shape: dict):
+        try:
+            from .shapes import shape_from_mapping
+        except ImportError as exc:
+            raise self.error("shape.kind", f"unsupported shape kind {shape['kind']!r}") from exc
+        try:
+            return shape_from_mapping(shape)
+        except ScenarioError as exc:
+            raise ScenarioError(str(exc), source=self.source) from exc
+        except HydrosleighError as exc:
+            raise self.error("shape", str(exc)) from exc
+
+    def initial(self, table: dict | None) -> Initial | None:
+        if table is None:
+            return None
+        return Initial(
+            omega=self.number(table, "initial", "omega"),
+            v1=self.number(table, "initial", "v1"),
+            phi=self.number(table, "initial", "phi", default=0.0),
+            x=self.number(table, "initial", "x", default=0.0),
+            y=self.number(table, "initial", "y", default=0.0),
+        )
+
+    def times(self, table: dict | None, sleigh: PlanarSleigh, initial: Initial | None):
+        if table is None:
+            return default_times(sleigh, initial) if initial is not None else None
+        start = self.number(table, "time", "start")
+        stop = self.number(table, "time", "stop")
+        samples = table.get("samples")
+        if samples is None:
+            raise self.error("time.samples", "missing")
+        if isinstance(samples, bool) or not isinstance(samples, int):
+            raise self.error("time.samples", f"must be an integer, got {_type_name(samples)}")
+        if samples < 2 or samples > 10_000_000:
+            raise self.error("time.samples", f"must be between 2 and 10000000, got {samples}")
+        if not stop > start:
+            raise self.error("time.stop", f"must be greater than time.start ({start}), got {stop}")
+        return np.linspace(start, stop, samples)
+
+
+def default_times(sleigh: PlanarSleigh, initial: Initial) -> np.ndarray:
+    """A grid spanning the transition, ``T`` from -12 to 12 (or ``t`` in [-10, 10] without one)."""
+    sol = sleigh.solution(initial.omega, initial.v1, initial.phi)
+    if sol.regime == TRANSITION:
+        half = DEFAULT_HALF_SPAN_T / sol.A
+        centre = sol.time_shift
+        return np.linspace(centre - half, centre + half, DEFAULT_SAMPLES)
+    return np.linspace(-10.0, 10.0, DEFAULT_SAMPLES)
+
+
+def _type_name(value) -> str:
+    return {str: "a string", list: "an array", dict: "a table", bool: "a boolean"}.get(
+        type(value), type(value).__name__
+    )
