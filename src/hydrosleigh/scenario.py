@@ -224,7 +224,8 @@ class _Reader:
     def ellipse(self, shape, mass, inertia, com, density):
         for key in shape:
             if key not in _ELLIPSE_KEYS:
-                raise self.error(f"shape.{key}", f"unknown key for an ellipse (allowed: {', '.join(sorted(_ELLIPSE_KEYS))})")
+                allowed = ", ".join(sorted(_ELLIPSE_KEYS))
+                raise self.error(f"shape.{key}", f"unknown key for an ellipse (allowed: {allowed})")
         semi_axes = self.pair(shape, "shape", "semi_axes")
         if semi_axes[1] <= 0.0 or semi_axes[0] <= 0.0:
             raise self.error("shape.semi_axes", f"must be positive, got {list(semi_axes)}")

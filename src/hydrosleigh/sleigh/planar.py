@@ -12,7 +12,6 @@ from ..simulate import Trajectory
 from .asymptotics import Asymptotics, asymptotic_data
 from .explicit import TRANSITION, ExplicitSolution, explicit_solution
 from .planar_inertia import PlanarInertia
-
 from .trajectory import T_CUT, exact_configuration
 
 _BLADE = np.array([0.0, 0.0, 1.0])
