@@ -9,7 +9,7 @@ from hydrosleigh.errors import ConstraintError, HydrosleighError, InertiaError
 from hydrosleigh.inertia import spatial_rigid_inertia
 from hydrosleigh.lie import se3
 
-from conftest import random_spd
+from conftest import lagrange_dalembert_planar, random_spd
 
 
 # -- validation ----------------------------------------------------------------------------------
@@ -74,25 +74,6 @@ def test_no_fluid_decouples():
 
 
 # -- the planar sleigh: EPS vs Lagrange-d'Alembert vs the paper ------------------------------------
-def _lagrange_dalembert_planar(inertia):
-    """Independent derivation: sympy's LagrangesMethod in (x, y, phi) with the constraint v2 = 0."""
-    import sympy as sp
-    from sympy.physics.mechanics import LagrangesMethod, dynamicsymbols
-
-    x, y, phi = dynamicsymbols("x y phi")
-    t = sp.Symbol("t")
-    xd, yd, phid = (sp.diff(q, t) for q in (x, y, phi))
-    v1 = xd * sp.cos(phi) + yd * sp.sin(phi)
-    v2 = -xd * sp.sin(phi) + yd * sp.cos(phi)
-    xi = sp.Matrix([phid, v1, v2])
-    lagrangian = (xi.T * sp.Matrix(inertia) * xi)[0] / 2
-    method = LagrangesMethod(lagrangian, [x, y, phi], nonhol_coneqs=[v2])
-    method.form_lagranges_equations()
-    rhs = method.rhs()  # [q', q'', lambda]
-    state = [x, y, phi, xd, yd, phid]
-    return sp.lambdify(state, rhs, "numpy")
-
-
 @pytest.mark.parametrize("seed", [0, 1, 2])
 def test_planar_eps_equals_lagrange_dalembert_and_paper(seed):
     """omega', v1' from (a) the EPS field, (b) Lagrange-d'Alembert (sympy), (c) eq.
@@ -102,12 +83,12 @@ def test_planar_eps_equals_lagrange_dalembert_and_paper(seed):
     J, L1, L2, M, Z = inertia[0, 0], inertia[0, 2], -inertia[0, 1], inertia[1, 1], inertia[1, 2]
     D = M * J - L2**2
     system = EPSSystem.planar_sleigh(inertia)
-    lad = _lagrange_dalembert_planar(inertia)
+    lad = lagrange_dalembert_planar(inertia)
     for _ in range(5):
         omega, v1, phi = rng.normal(size=3)
         mu = system.momentum([omega, v1, 0.0])
         d_xi = system.velocity(system.vector_field(mu))
-        out = np.array(lad(0.0, 0.0, phi, v1 * np.cos(phi), v1 * np.sin(phi), omega), dtype=float).ravel()
+        out = lad([0.0, 0.0, phi, v1 * np.cos(phi), v1 * np.sin(phi), omega])
         xdd, ydd, phidd = out[3:6]
         d_v1_lad = xdd * np.cos(phi) + ydd * np.sin(phi)
         factor = (L1 * omega + Z * v1) / D
