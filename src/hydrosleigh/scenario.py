@@ -18,7 +18,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import HydrosleighError, ScenarioError
+from .eps import EPSSystem
+from .errors import ConstraintError, HydrosleighError, ScenarioError
 from .sleigh import EllipticSleigh, PlanarInertia, PlanarSleigh, RigidSleigh
 from .sleigh.explicit import TRANSITION
 
@@ -30,8 +31,10 @@ _TABLES = {
     "fluid": {"density"},
     "body": {"mass", "inertia", "center_of_mass"},
     "shape": None,  # keys depend on the kind
-    "inertia": {"J", "L1", "L2", "M", "N", "Z"},
-    "initial": {"omega", "v1", "phi", "x", "y"},
+    "inertia": {"J", "L1", "L2", "M", "N", "Z", "matrix"},
+    "initial": {"omega", "v1", "v2", "phi", "x", "y", "velocity", "position"},
+    "system": {"algebra", "inertia", "constraints"},
+    "integration": {"method", "rtol", "atol", "project"},
     "time": {"start", "stop", "samples"},
 }
 _ELLIPSE_KEYS = {"kind", "semi_axes", "center", "blade_angle"}
@@ -125,7 +128,11 @@ def parse_toml(text: str, source: str) -> dict:
 def scenario_from_mapping(data: dict, source: str = "<scenario>") -> Scenario:
     """Build a :class:`Scenario` from a parsed TOML mapping, validating every key."""
     reader = _Reader(source)
+    if "system" in data:
+        return reader.system_scenario(data)
     reader.check_tables(data)
+    if "integration" in data:
+        raise reader.error("integration", "only for a [system] scenario (the sleigh's numeric method uses defaults)")
     sleigh, geometry = reader.sleigh(data)
     initial = reader.initial(data.get("initial"))
     times = reader.times(data.get("time"), sleigh, initial)
@@ -142,6 +149,15 @@ class _Reader:
         return ScenarioError(message, source=self.source, field=field_name)
 
     def check_tables(self, data: dict) -> None:
+        self.check_keys(data)
+        if "inertia" in data and any(t in data for t in ("body", "shape", "fluid")):
+            raise self.error("inertia", "give either [inertia] or the geometry ([body], [shape], [fluid]), not both")
+        if "inertia" not in data and "body" not in data:
+            raise self.error("body", "missing: give the geometry ([body], [shape], [fluid]) or [inertia]")
+        if "fluid" in data and "shape" not in data:
+            raise self.error("shape", "missing: [fluid] needs a [shape] to compute the added inertia")
+
+    def check_keys(self, data: dict) -> None:
         for name, value in data.items():
             if name not in _TABLES:
                 raise self.error(name, f"unknown table or key (expected one of {', '.join(_TABLES)})")
@@ -152,12 +168,6 @@ class _Reader:
                 for key in value:
                     if key not in allowed:
                         raise self.error(f"{name}.{key}", f"unknown key (allowed: {', '.join(sorted(allowed))})")
-        if "inertia" in data and any(t in data for t in ("body", "shape", "fluid")):
-            raise self.error("inertia", "give either [inertia] or the geometry ([body], [shape], [fluid]), not both")
-        if "inertia" not in data and "body" not in data:
-            raise self.error("body", "missing: give the geometry ([body], [shape], [fluid]) or [inertia]")
-        if "fluid" in data and "shape" not in data:
-            raise self.error("shape", "missing: [fluid] needs a [shape] to compute the added inertia")
 
     def number(self, table: dict, table_name: str, key: str, default=None, *, positive=False,
                nonnegative=False) -> float:
@@ -194,9 +204,7 @@ class _Reader:
     def sleigh(self, data: dict):
         try:
             if "inertia" in data:
-                table = data["inertia"]
-                values = {k: self.number(table, "inertia", k) for k in ("J", "L1", "L2", "M", "N", "Z")}
-                return PlanarSleigh(PlanarInertia(**values)), None
+                return PlanarSleigh(self.total_tensor(data["inertia"])), None
             geometry = self.geometry(data)
             return PlanarSleigh(geometry.total_inertia()), geometry
         except ScenarioError:
@@ -204,6 +212,32 @@ class _Reader:
         except HydrosleighError as exc:
             table = "inertia" if "inertia" in data else "body"
             raise self.error(table, str(exc)) from exc
+
+    def total_tensor(self, table: dict) -> PlanarInertia:
+        if "matrix" in table:
+            if len(table) > 1:
+                raise self.error("inertia.matrix", "give either matrix or J, L1, L2, M, N, Z, not both")
+            try:
+                return PlanarInertia.from_matrix(self.matrix(table, "inertia", "matrix", 3))
+            except HydrosleighError as exc:
+                raise self.error("inertia.matrix", str(exc)) from exc
+        return PlanarInertia(**{k: self.number(table, "inertia", k) for k in ("J", "L1", "L2", "M", "N", "Z")})
+
+    def matrix(self, table: dict, table_name: str, key: str, size: int) -> np.ndarray:
+        name = f"{table_name}.{key}"
+        if key not in table:
+            raise self.error(name, "missing")
+        rows = table[key]
+        if not isinstance(rows, list) or len(rows) != size or any(not isinstance(r, list) or len(r) != size
+                                                                  for r in rows):
+            raise self.error(name, f"must be a {size}x{size} array of arrays of numbers")
+        return np.array([[self.number({"v": v}, f"{name}[{i}][{j}]", "v") for j, v in enumerate(row)]
+                         for i, row in enumerate(rows)])
+
+    def vector(self, value, name: str, size: int) -> np.ndarray:
+        if not isinstance(value, list) or len(value) != size:
+            raise self.error(name, f"must be an array of {size} numbers")
+        return np.array([self.number({"v": v}, f"{name}[{i}]", "v") for i, v in enumerate(value)])
 
     def geometry(self, data: dict):
         body = data["body"]
@@ -252,6 +286,12 @@ class _Reader:
     def initial(self, table: dict | None) -> Initial | None:
         if table is None:
             return None
+        for key in ("velocity", "position"):
+            if key in table:
+                raise self.error(f"initial.{key}", "belongs to a [system] scenario (a sleigh takes omega, v1, ...)")
+        v2 = self.number(table, "initial", "v2", default=0.0)
+        if v2 != 0.0:
+            raise self.error("initial.v2", f"violates the blade constraint v2 = 0 (residual {v2:g})")
         return Initial(
             omega=self.number(table, "initial", "omega"),
             v1=self.number(table, "initial", "v1"),
@@ -277,6 +317,81 @@ class _Reader:
         return np.linspace(start, stop, samples)
 
 
+    def system_scenario(self, data: dict) -> SystemScenario:
+        allowed = {"system", "initial", "time", "integration"}
+        for name in data:
+            if name not in allowed:
+                raise self.error(name, f"not allowed in a [system] scenario (allowed: {', '.join(sorted(allowed))})")
+        self.check_keys(data)
+        table = data["system"]
+        algebra = table.get("algebra")
+        if algebra not in ("se2", "se3"):
+            raise self.error("system.algebra", f"must be \"se2\" or \"se3\", got {algebra!r}")
+        dim = 3 if algebra == "se2" else 6
+        inertia = self.matrix(table, "system", "inertia", dim)
+        raw = table.get("constraints", [])
+        if not isinstance(raw, list):
+            raise self.error("system.constraints", "must be an array of covectors")
+        constraints = [self.vector(nu, f"system.constraints[{i}]", dim) for i, nu in enumerate(raw)]
+        initial = data.get("initial")
+        if initial is None:
+            raise self.error("initial", "missing: a [system] scenario needs initial.velocity")
+        for key in initial:
+            if key not in ("velocity", "position"):
+                raise self.error(f"initial.{key}", "unknown key for a [system] scenario (allowed: position, velocity)")
+        if "velocity" not in initial:
+            raise self.error("initial.velocity", "missing")
+        velocity = self.vector(initial["velocity"], "initial.velocity", dim)
+        position_size = 2 if dim == 3 else 3
+        position = self.vector(initial.get("position", [0.0] * position_size), "initial.position", position_size)
+        if "time" not in data:
+            raise self.error("time", "missing: a [system] scenario needs [time]")
+        times = self.times(data["time"], None, None)
+        options = self.integration(data.get("integration", {}))
+        try:
+            system = EPSSystem(algebra, inertia, constraints)
+            system.check_initial_velocity(velocity)
+        except ConstraintError as exc:
+            field_name = "initial.velocity" if "initial velocity" in str(exc) else "system.constraints"
+            raise self.error(field_name, str(exc)) from exc
+        except HydrosleighError as exc:
+            raise self.error("system.inertia", str(exc)) from exc
+        return SystemScenario(self.source, system, velocity, position, times, options, data)
+
+
+    def integration(self, table: dict) -> dict:
+        options = {}
+        if "method" in table:
+            if not isinstance(table["method"], str):
+                raise self.error("integration.method", "must be a string such as \"DOP853\"")
+            options["method"] = table["method"]
+        for key in ("rtol", "atol"):
+            if key in table:
+                options[key] = self.number(table, "integration", key, positive=True)
+        if "project" in table:
+            if not isinstance(table["project"], bool):
+                raise self.error("integration.project", "must be true or false")
+            options["project"] = table["project"]
+        return options
+
+
+@dataclass(frozen=True, eq=False)
+class SystemScenario:
+    """A generic EPS scenario: ``[system]`` (algebra, inertia matrix, constraint covectors),
+    ``[initial]`` (``velocity``, optional ``position``), ``[time]`` and optional ``[integration]``."""
+
+    source: str
+    system: EPSSystem
+    velocity: np.ndarray
+    position: np.ndarray
+    times: np.ndarray
+    options: dict
+    data: dict = field(repr=False)
+
+    def trajectory(self):
+        return self.system.simulate(self.velocity, self.times, position0=self.position, **self.options)
+
+
 def default_times(sleigh: PlanarSleigh, initial: Initial) -> np.ndarray:
     """A grid spanning the transition, ``T`` from -12 to 12 (or ``t`` in [-10, 10] without one)."""
     sol = sleigh.solution(initial.omega, initial.v1, initial.phi)
@@ -285,6 +400,8 @@ def default_times(sleigh: PlanarSleigh, initial: Initial) -> np.ndarray:
         centre = sol.time_shift
         return np.linspace(centre - half, centre + half, DEFAULT_SAMPLES)
     return np.linspace(-10.0, 10.0, DEFAULT_SAMPLES)
+
+
 
 
 def _type_name(value) -> str:

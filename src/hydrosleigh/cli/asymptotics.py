@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from ..scenario import load_scenario
+from ..errors import HydrosleighError
+from ..scenario import SystemScenario, load_scenario
 from ._common import dumps, fmt
 
 _FORMULAS = {
@@ -22,6 +23,8 @@ def register(subparsers) -> None:
 
 def run(args) -> int:
     scenario = load_scenario(args.scenario)
+    if isinstance(scenario, SystemScenario):
+        raise HydrosleighError(f"{scenario.source}: asymptotics needs a planar sleigh scenario, not [system]")
     data = scenario.asymptotics().as_dict()
     if args.json:
         print(dumps(data), end="")

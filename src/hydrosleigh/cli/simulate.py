@@ -8,7 +8,8 @@ from pathlib import Path
 import numpy as np
 
 from .._atomic import atomic_write_text
-from ..scenario import load_scenario
+from ..errors import HydrosleighError
+from ..scenario import SystemScenario, load_scenario
 from ._common import dumps, fmt
 
 
@@ -20,8 +21,9 @@ def register(subparsers) -> None:
     parser.add_argument("scenario", nargs="?", help="scenario TOML file (default: the built-in example)")
     parser.add_argument("--out", default="hydrosleigh-out", metavar="DIR",
                         help="output directory (default: ./hydrosleigh-out)")
-    parser.add_argument("--method", choices=("exact", "numeric"), default="exact",
-                        help="exact: closed form + quadrature (default); numeric: EPS integration")
+    parser.add_argument("--method", choices=("exact", "numeric"), default=None,
+                        help="exact: closed form + quadrature (default for a sleigh); numeric: EPS integration "
+                             "(always, for a [system] scenario)")
     parser.add_argument("--no-plot", action="store_true", help="do not write trajectory.png")
     parser.set_defaults(handler=run)
 
@@ -76,7 +78,9 @@ def describe(scenario, trajectory, asymptotics) -> str:
 
 def run(args) -> int:
     scenario = load_scenario(args.scenario)
-    trajectory = scenario.trajectory(method=args.method)
+    if isinstance(scenario, SystemScenario):
+        return run_system(scenario, args)
+    trajectory = scenario.trajectory(method=args.method or "exact")
     asymptotics = scenario.asymptotics()
     out = Path(args.out)
     atomic_write_text(out / "trajectory.csv", trajectory_csv(trajectory))
@@ -96,3 +100,55 @@ def write_picture(trajectory, asymptotics, out: Path) -> list[str]:
         return []
     save_trajectory_png(trajectory, asymptotics, out / "trajectory.png")
     return ["trajectory.png"]
+
+
+def system_csv(trajectory, algebra: str) -> str:
+    """Columns: t, the body velocity, the position, energy, and the constraint residuals."""
+    if algebra == "se2":
+        names = ["omega", "v1", "v2"]
+        config = ["phi", "x", "y"]
+        columns = [trajectory.xi, trajectory.orientation[:, None], trajectory.position]
+    else:
+        names = ["omega1", "omega2", "omega3", "v1", "v2", "v3"]
+        config = [f"R{i}{j}" for i in range(1, 4) for j in range(1, 4)] + ["x", "y", "z"]
+        columns = [trajectory.xi, trajectory.orientation.reshape(-1, 9), trajectory.position]
+    residuals = [f"residual{i + 1}" for i in range(trajectory.constraint_residual.shape[1])]
+    table = np.column_stack([trajectory.t, *columns, trajectory.energy, trajectory.constraint_residual])
+    buffer = io.StringIO()
+    header = ",".join(["t", *names, *config, "energy", *residuals])
+    np.savetxt(buffer, table, delimiter=",", header=header, comments="", fmt="%.17g")
+    return buffer.getvalue()
+
+
+def run_system(scenario, args) -> int:
+    if args.method == "exact":
+        raise HydrosleighError(f"{scenario.source}: --method exact: a [system] scenario is integrated numerically")
+    trajectory = scenario.trajectory()
+    system = scenario.system
+    out = Path(args.out)
+    atomic_write_text(out / "trajectory.csv", system_csv(trajectory, system.algebra.name))
+    data = {
+        "source": scenario.source,
+        "algebra": system.algebra.name,
+        "constraints": len(system.constraints),
+        "method": trajectory.method,
+        "samples": int(trajectory.t.size),
+        "energy": float(trajectory.energy[0]),
+        "energy_drift": trajectory.energy_drift,
+        "constraint_drift": trajectory.max_constraint_residual,
+        "invariant_measure": _measure(system),
+    }
+    atomic_write_text(out / "summary.json", dumps(data))
+    print(f"hydrosleigh simulate: {scenario.source} ({system.algebra.name}, {len(system.constraints)} constraint(s), "
+          f"{trajectory.method}, {trajectory.t.size} samples)")
+    print(f"  energy {fmt(data['energy'])}, relative drift {data['energy_drift']:.2e}, "
+          f"constraint residual {data['constraint_drift']:.2e}")
+    print(f"  wrote {out / 'trajectory.csv'}, {out / 'summary.json'}")
+    return 0
+
+
+def _measure(system):
+    if len(system.constraints) != 1:
+        return None
+    result = system.invariant_measure()
+    return {"exists": result.exists, "residual": result.residual}
