@@ -23,13 +23,16 @@ costs one polynomial evaluation, not a fresh quadrature: the integrand is evalua
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from .explicit import TRANSITION, ExplicitSolution
-from .special import gudermannian, log_cosh
+from .special import LOG2, gudermannian, log_cosh
 
 T_CUT = 40.0  # sech(40) = 8.5e-18
 GAUSS_ORDER = 20
+PHASE_PER_PANEL = 3.0  # radians of phi per panel at most (20 nodes resolve it to ~1e-15)
 _NODES, _WEIGHTS = np.polynomial.legendre.leggauss(GAUSS_ORDER)
 _HALF_PI = 0.5 * np.pi
 
@@ -59,6 +62,14 @@ def _legendre_values(x: np.ndarray, degree: int) -> np.ndarray:
     return out
 
 
+@functools.lru_cache(maxsize=64)
+def _group_basis(group: int) -> np.ndarray:
+    """``P_k`` at the local coordinates ``-1 + 2 j / group`` of the samples inside a panel."""
+    basis = _legendre_values(-1.0 + 2.0 * np.arange(group) / group, GAUSS_ORDER)
+    basis.flags.writeable = False
+    return basis
+
+
 def _fast_heading_terms(s, sigma_c1, alpha):
     """``Phi(s) = sigma c1 gd(s) + alpha log cosh s`` and ``sech s``, ``tanh s`` from one exponential.
 
@@ -69,100 +80,184 @@ def _fast_heading_terms(s, sigma_c1, alpha):
     e2 = e * e
     sign = np.sign(s)
     gd = sign * (_HALF_PI - 2.0 * np.arctan(e))
-    lc = a + np.log1p(e2) - np.log(2.0)
+    lc = a + np.log1p(e2) - LOG2
     sech = 2.0 * e / (1.0 + e2)
     tanh = sign * (1.0 - e2) / (1.0 + e2)
     return sigma_c1 * gd + alpha * lc, sech, tanh
 
 
-def _panel_widths(alpha, c1):
-    """Panel width in ``T``: one unit, or one radian of ``phi`` (``|phi'(T)| <= |alpha| + |c1|``)."""
-    return 1.0 / np.maximum(1.0, np.abs(alpha) + np.abs(c1))
+def panel_widths(alpha, c1):
+    """Largest panel width in ``T``: one unit (the poles of ``sech`` at ``+-i pi/2`` limit the
+    convergence of Gauss--Legendre), and at most ``PHASE_PER_PANEL`` radians of ``phi``
+    (``|phi'(T)| = |sigma c1 sech T + alpha tanh T| <= |alpha| + |c1|``)."""
+    return 1.0 / np.maximum(1.0, (np.abs(alpha) + np.abs(c1)) / PHASE_PER_PANEL)
 
 
-def panel_counts(T_clamped, tau_clamped, alpha, c1):
-    """Number of equal panels each solution needs over the span of its samples and ``tau0``."""
-    lo = np.minimum(np.min(T_clamped, axis=-1), tau_clamped)
-    hi = np.maximum(np.max(T_clamped, axis=-1), tau_clamped)
-    return np.maximum(np.ceil((hi - lo) / _panel_widths(alpha, c1)), 1.0).astype(np.int64)
+def _panel_coefficients(integrand, lo, half, panels: int):
+    """Antiderivative coefficients on equal panels ``[lo + 2 p h, lo + 2 (p + 1) h]`` of each solution.
 
-
-def _running_integral(integrand, T, tau, panels: int):
-    """``int_{tau_i}^{T_ik} integrand_i(s) ds`` (two components) for solutions ``i`` and samples ``k``.
-
-    Parameters
-    ----------
-    integrand : callable
-        Maps nodes ``s`` of shape ``(n, P, K)`` to a pair of arrays of that shape.
-    T : (n, m) array, clamped to ``[-T_CUT, T_CUT]``.
-    tau : (n,) array, clamped likewise.
-    panels : int
-        ``P``, at least the largest of :func:`panel_counts`.
+    Returns ``(coefficients, starts)``: ``coefficients`` ``(2, n, P, K + 1)`` are the Legendre
+    coefficients (in the panel's local coordinate, scaled by ``h``) of ``int_{left edge}^s`` of the two
+    integrand components; ``starts`` ``(2, n, P + 1)`` the running integral from ``lo`` at the edges.
     """
-    n = T.shape[0]
-    lo = np.minimum(np.min(T, axis=1), tau)
-    hi = np.maximum(np.max(T, axis=1), tau)
-    half = (hi - lo) / (2.0 * panels)  # (n,)
+    n = lo.shape[0]
     centres = lo[:, None] + half[:, None] * (2.0 * np.arange(panels) + 1.0)  # (n, P)
     nodes = centres[:, :, None] + half[:, None, None] * _NODES  # (n, P, K)
-    rows = np.arange(n)[:, None]
-    points = np.concatenate([T, tau[:, None]], axis=1)  # (n, m + 1)
+    values = np.stack(integrand(nodes))  # (2, n, P, K)
+    coefficients = half[None, :, None, None] * (values @ _ANTIDERIVATIVE.T)  # (2, n, P, K + 1)
+    totals = coefficients.sum(axis=3)  # the antiderivative at +1: P_k(1) = 1
+    starts = np.concatenate([np.zeros((2, n, 1)), np.cumsum(totals, axis=2)], axis=2)
+    return coefficients, starts, centres
+
+
+def _evaluate_running(coefficients, starts, centres, half, points, panels):
+    """The running integral at arbitrary ``points`` ``(n, r)`` inside the panels: ``(2, n, r)``."""
+    n = points.shape[0]
+    lo = centres[:, :1] - half[:, None]
     safe_half = np.where(half > 0.0, half, 1.0)[:, None]
-    index = np.clip(np.floor((points - lo[:, None]) / (2.0 * safe_half)), 0, panels - 1).astype(np.int64)
+    index = np.clip(np.floor((points - lo) / (2.0 * safe_half)), 0, panels - 1).astype(np.int64)
     local = np.clip((points - np.take_along_axis(centres, index, axis=1)) / safe_half, -1.0, 1.0)
-    basis = _legendre_values(local, GAUSS_ORDER)  # (n, m + 1, K + 1)
-    result = []
-    for values in integrand(nodes):
-        coefficients = half[:, None, None] * (values @ _ANTIDERIVATIVE.T)  # (n, P, K + 1)
-        totals = coefficients.sum(axis=2)  # antiderivative at +1: P_k(1) = 1
-        starts = np.concatenate([np.zeros((n, 1)), np.cumsum(totals[:, :-1], axis=1)], axis=1)
-        running = starts[rows, index] + np.einsum("nmk,nmk->nm", basis, coefficients[rows, index])
-        result.append(running[:, :-1] - running[:, -1:])
-    return result
+    basis = _legendre_values(local, GAUSS_ORDER)  # (n, r, K + 1)
+    rows = np.arange(n)[:, None]
+    picked = coefficients[:, rows, index]  # (2, n, r, K + 1)
+    return starts[:, rows, index] + np.einsum("nrk,cnrk->cnr", basis, picked)
 
 
-def transition_configuration_arrays(A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0, t,
-                                    panels: int | None = None):
-    """``(phi, x, y)`` of many transition-regime solutions at once; every argument but ``t`` is ``(n,)``.
+def _running_integral_general(integrand, T, tau):
+    """``int_{tau_i}^{T_ik} integrand_i(s) ds`` (two components, ``(2, n, m)``) for any samples.
 
-    ``t`` is ``(m,)`` (shared) or ``(n, m)``; results are ``(n, m)``. Mixed ``Z = 0`` and ``Z != 0``
-    solutions are allowed. ``panels`` defaults to the largest of :func:`panel_counts`.
+    ``T`` ``(n, m)`` and ``tau`` ``(n,)`` are clamped to ``[-T_CUT, T_CUT]``; ``integrand`` maps nodes of
+    shape ``(n, P, K)`` to a pair of arrays of that shape and carries the attribute ``widths`` (``(n,)``
+    largest panel widths).
+    """
+    lo = np.minimum(np.min(T, axis=1), tau)
+    hi = np.maximum(np.max(T, axis=1), tau)
+    panels = int(np.max(np.maximum(np.ceil((hi - lo) / integrand.widths), 1.0)))
+    half = (hi - lo) / (2.0 * panels)
+    coefficients, starts, centres = _panel_coefficients(integrand, lo, half, panels)
+    running = _evaluate_running(coefficients, starts, centres, half, np.concatenate([T, tau[:, None]], 1),
+                                panels)
+    return running[:, :, :-1] - running[:, :, -1:]
+
+
+def uniform_grid(t) -> bool:
+    """Whether ``t`` (sorted) is an equally spaced grid to rounding, containing ``t = 0`` in its span."""
+    t = np.asarray(t, dtype=np.float64)
+    if t.ndim != 1 or t.size < 2 or not t[0] <= 0.0 <= t[-1]:
+        return False
+    ideal = t[0] + np.arange(t.size) * ((t[-1] - t[0]) / (t.size - 1))
+    return bool(np.max(np.abs(t - ideal)) <= 16.0 * np.finfo(np.float64).eps * max(-t[0], t[-1]))
+
+
+def _grid_layout(step_T, widths, intervals: int):
+    """Shared panels of a uniform grid: ``group`` sample intervals per panel, or ``split`` panels per
+    interval, the finest any solution needs; ``None`` when the grid is too coarse (many empty panels)."""
+    ratio = step_T / widths
+    split = int(np.max(np.ceil(ratio))) if np.any(ratio > 1.0) else 1
+    group = 1 if split > 1 else int(min(np.min(np.floor(1.0 / np.maximum(ratio, 1e-300))), intervals))
+    return max(group, 1), split
+
+
+def _running_integral_grid(integrand, T0, step_T, tau, m: int, group: int, split: int):
+    """The running integral ``(2, n, m)`` from ``tau`` at the samples ``T0 + k step_T`` of a uniform grid.
+
+    Panel edges fall on the samples (``group`` intervals per panel, or ``split`` panels per interval), so
+    all samples share the same local coordinates and the evaluation is one small matrix product.
+    """
+    n = T0.shape[0]
+    panels = -(-(m - 1) * split // group)
+    half = 0.5 * step_T * group / split
+    coefficients, starts, centres = _panel_coefficients(integrand, T0, half, panels)
+    if group == 1:
+        at_samples = starts[:, :, ::split][:, :, :m]
+    else:
+        inner = np.concatenate([starts[:, :, :-1, None] + coefficients @ _group_basis(group).T,
+                                starts[:, :, -1:, None].repeat(group, axis=3)], axis=2)
+        at_samples = inner.reshape(2, n, -1)[:, :, :m]
+    # tau: the running integral at its panel's left edge plus one Gauss rule from that edge to tau
+    index = np.clip(np.floor((tau - T0) / (2.0 * half)), 0, panels - 1).astype(np.int64)
+    edge = T0 + 2.0 * half * index
+    part = 0.5 * (tau - edge)
+    nodes = (edge + part)[:, None] + part[:, None] * _NODES  # (n, K)
+    pieces = np.stack(integrand(nodes[:, None, :]))[:, :, 0, :] @ _WEIGHTS  # (2, n)
+    at_tau = starts[:, np.arange(n), index] + part * pieces
+    return at_samples - at_tau[:, :, None]
+
+
+def transition_configuration_arrays(A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0, t):
+    """``(phi, x, y)`` of many transition-regime solutions at once, each ``(n, m)``.
+
+    Every argument but ``t`` is an ``(n,)`` array (the constants of :class:`ExplicitSolution`, the
+    inertia's ``Z, L1, D`` and the initial configuration); ``t`` is ``(m,)`` (shared) or ``(n, m)``.
+    ``Z = 0`` and ``Z != 0`` solutions may be mixed. A uniform grid spanning ``t = 0`` takes the panel-per-samples path
+    (:func:`_running_integral_grid`), any other grid the clamped general one.
     """
     A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0 = (
         np.asarray(v, dtype=np.float64)[:, None]
         for v in (A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0)
     )
-    T = A * np.asarray(t, dtype=np.float64) + tau0  # (n, m)
+    t = np.asarray(t, dtype=np.float64)
+    T = A * t + tau0  # (n, m)
     sigma_c1 = sigma * c1
     phase0 = sigma_c1 * gudermannian(tau0) + alpha * log_cosh(tau0)
     phi = phi0 + ((sigma_c1 * gudermannian(T) + alpha * log_cosh(T)) - phase0)  # as ExplicitSolution.phi
-    T_clamped = np.clip(T, -T_CUT, T_CUT)
-    tau_clamped = np.clip(tau0[:, 0], -T_CUT, T_CUT)
-    if panels is None:
-        panels = int(np.max(panel_counts(T_clamped, tau_clamped, alpha[:, 0], c1[:, 0])))
     line = Z == 0.0
-    k3 = lambda a: a[:, :, None]  # noqa: E731 - (n, 1) parameters against (n, P, K) nodes
-
-    def integrand(s):
-        angle, sech, tanh = _fast_heading_terms(s, k3(sigma_c1), k3(alpha))
-        angle = k3(phi0) + (angle - k3(phase0))
-        weight = np.where(k3(line), k3(beta) * tanh + k3(sigma * c2) * sech, sech)
-        return weight * np.cos(angle), weight * np.sin(angle)
-
-    drift_x, drift_y = _running_integral(integrand, T_clamped, tau_clamped, panels)
+    integrand = _Integrand(sigma_c1, alpha, phase0, phi0, line, beta, sigma * c2)
+    drift = _drift(integrand, A[:, 0], tau0[:, 0], T, t)
     safe_Z = np.where(line, 1.0, Z)
     offset = np.where(line, 0.0, -L1 / safe_Z)  # body y-coordinate of C
     scale = np.where(line, 1.0, sigma * np.sqrt(D) / safe_Z)
     sin_phi, cos_phi = np.sin(phi), np.cos(phi)
-    x = (x0 - offset * np.sin(phi0)) + scale * drift_x + offset * sin_phi
-    y = (y0 + offset * np.cos(phi0)) + scale * drift_y - offset * cos_phi
-    # Z = 0 past the cut: straight lines with the limit velocity A beta sign(T) (phi, v1 constant there)
-    beyond = line & (np.abs(T) > T_CUT)
-    if np.any(beyond):
-        travel = np.where(beyond, (T - T_clamped) / np.where(A > 0.0, A, 1.0) * (A * beta * np.sign(T)), 0.0)
-        x = x + travel * cos_phi
-        y = y + travel * sin_phi
+    x = (x0 - offset * np.sin(phi0)) + scale * drift[0] + offset * sin_phi
+    y = (y0 + offset * np.cos(phi0)) + scale * drift[1] - offset * cos_phi
+    if drift.clamped:  # Z = 0 past the cut: straight lines with the limit speed A beta sign(T)
+        beyond = line & (np.abs(T) > T_CUT)
+        if np.any(beyond):
+            safe_A = np.where(A > 0.0, A, 1.0)
+            travel = np.where(beyond, (T - np.clip(T, -T_CUT, T_CUT)) / safe_A * (A * beta * np.sign(T)), 0.0)
+            x = x + travel * cos_phi
+            y = y + travel * sin_phi
     return phi, x, y
+
+
+class _Integrand:
+    """``w(s) (cos phi(s), sin phi(s))`` with ``w = sech s`` (the point C, ``Z != 0``) or
+    ``w = beta tanh s + sigma c2 sech s`` (the point P itself, ``Z = 0``); parameters are ``(n, 1)``."""
+
+    def __init__(self, sigma_c1, alpha, phase0, phi0, line, beta, sigma_c2):
+        k3 = lambda a: a[:, :, None]  # noqa: E731 - (n, 1) parameters against (n, P, K) nodes
+        self.sigma_c1, self.alpha, self.phase0, self.phi0 = k3(sigma_c1), k3(alpha), k3(phase0), k3(phi0)
+        self.line, self.beta, self.sigma_c2 = k3(line), k3(beta), k3(sigma_c2)
+        self.any_line = bool(np.any(line))
+        self.widths = panel_widths(alpha[:, 0], sigma_c1[:, 0])
+
+    def __call__(self, s):
+        angle, sech, tanh = _fast_heading_terms(s, self.sigma_c1, self.alpha)
+        angle = self.phi0 + (angle - self.phase0)
+        weight = np.where(self.line, self.beta * tanh + self.sigma_c2 * sech, sech) if self.any_line else sech
+        return weight * np.cos(angle), weight * np.sin(angle)
+
+
+class _Drift(np.ndarray):
+    clamped = False
+
+
+def _drift(integrand, A, tau0, T, t):
+    """The running integral ``int_{tau0}^{T}`` of the integrand, ``(2, n, m)``, by the cheaper path."""
+    m = t.shape[-1]
+    clamped_T = np.clip(T, -T_CUT, T_CUT)
+    tau_c = np.clip(tau0, -T_CUT, T_CUT)
+    if uniform_grid(t):
+        step_T = A * ((t[-1] - t[0]) / (m - 1))
+        group, split = _grid_layout(step_T, integrand.widths, m - 1)
+        span = np.maximum(np.max(clamped_T, axis=1), tau_c) - np.minimum(np.min(clamped_T, axis=1), tau_c)
+        general_panels = np.max(np.ceil(span / integrand.widths)) + 1.0
+        if (m - 1) * split / group <= 2.0 * general_panels + 8.0:
+            drift = _running_integral_grid(integrand, T[:, 0], step_T, tau0, m, group, split)
+            return drift.view(_Drift)
+    drift = _running_integral_general(integrand, clamped_T, tau_c).view(_Drift)
+    drift.clamped = True
+    return drift
 
 
 def transition_positions(sol: ExplicitSolution, t, x0: float, y0: float):

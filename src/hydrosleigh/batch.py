@@ -1,0 +1,341 @@
+"""Many planar sleighs at once: exact trajectories and asymptotic data over arrays of tensors.
+
+Every function here is the vectorised twin of a single-case one and agrees with it to 1e-12
+(``tests/test_batch.py``):
+
+- :func:`trajectories` -- :meth:`hydrosleigh.PlanarSleigh.trajectory` (``method="exact"``): the explicit
+  solution (eqs. sol, pars and phi's of the reference paper) and the quadrature of the point C
+  (:mod:`hydrosleigh.sleigh.trajectory`), for ``n`` tensors and initial data on a shared time grid;
+- :func:`asymptotics` -- :meth:`hydrosleigh.PlanarSleigh.asymptotics`: one array per field of
+  :class:`hydrosleigh.sleigh.Asymptotics` (eqs. pars, rad, E:def_E, Theorem 4.2), NaN where the
+  single-case value is ``None``.
+
+Tensors are ``(n, 3, 3)`` arrays in the layout of DESIGN.md, ``[[J, -L2, L1], [-L2, M, Z], [L1, Z, N]]``,
+validated once per call (finite, symmetric, positive definite by the criterion of
+:class:`~hydrosleigh.PlanarInertia`); an error names the offending index. The generic 3D engine in batch
+is :mod:`hydrosleigh.batch_eps`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ._validate import time_grid
+from .errors import HydrosleighError, InertiaError
+from .sleigh.explicit import ON_LINE_TOLERANCE
+from .sleigh.special import cosh_minus_cos_over_sinh, sech
+from .sleigh.trajectory import T_CUT, panel_widths, transition_configuration_arrays, uniform_positions
+
+# regime codes of BatchTrajectories.regime, in the order of REGIMES
+REGIMES = ("transition", "equilibrium", "all-equilibria", "rest")
+TRANSITION, EQUILIBRIUM, ALL_EQUILIBRIA, REST = range(4)
+# the sense of rotation of limit_rotation / past_rotation as numbers
+ROTATION_CODES = {1: "counterclockwise", -1: "clockwise", 0: None}
+_SPD_RTOL = 1e-10  # as hydrosleigh._validate.symmetric_positive_definite
+_CHUNK_ELEMENTS = 1 << 17  # (cases x samples) per kernel call: bounded memory, cache-friendly
+
+
+# -- input validation -----------------------------------------------------------------------------------
+def inertia_components(inertias) -> dict[str, np.ndarray]:
+    """Validate ``(n, 3, 3)`` tensors and read ``J, L1, L2, M, N, Z`` (each ``(n,)``) off them.
+
+    Each row must be finite, symmetric to ``1e-10`` of its largest entry and positive definite with
+    ``lambda_min > 1e-10 lambda_max`` (the test of :meth:`PlanarInertia.from_matrix`). A fast Sylvester
+    test clears the well-conditioned rows; eigenvalues are computed only for the doubtful ones.
+
+    Raises
+    ------
+    InertiaError
+        Naming the first offending index.
+    """
+    try:
+        m = np.array(inertias, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise InertiaError("inertias must be an (n, 3, 3) array of numbers") from exc
+    if m.ndim != 3 or m.shape[1:] != (3, 3) or m.shape[0] == 0:
+        raise InertiaError(f"inertias must have shape (n, 3, 3) with n >= 1, got {m.shape}")
+    finite = np.isfinite(m).all(axis=(1, 2))
+    _reject(~finite, "inertias[{}] must be finite")
+    scale = np.abs(m).max(axis=(1, 2))
+    asymmetry = np.abs(m - m.transpose(0, 2, 1)).max(axis=(1, 2))
+    _reject(asymmetry > _SPD_RTOL * np.maximum(scale, np.finfo(float).tiny), "inertias[{}] is not symmetric")
+    m = 0.5 * (m + m.transpose(0, 2, 1))
+    J, M, N = m[:, 0, 0], m[:, 1, 1], m[:, 2, 2]
+    L2, L1, Z = -m[:, 0, 1], m[:, 0, 2], m[:, 1, 2]
+    D = M * J - L2 * L2
+    det = D * N - J * Z * Z - M * L1 * L1 - 2.0 * L1 * L2 * Z
+    trace = J + M + N
+    # lambda_min / lambda_max >= det / trace^3 when J > 0, D > 0, det > 0
+    clear = (J > 0.0) & (D > 0.0) & (det > 0.0) & (det > 1e3 * _SPD_RTOL * trace**3)
+    doubtful = np.flatnonzero(~clear)
+    if doubtful.size:
+        eig = np.linalg.eigvalsh(m[doubtful])
+        bad = (eig[:, 0] <= _SPD_RTOL * np.maximum(eig[:, -1], 0.0)) | (eig[:, 0] <= 0.0)
+        if np.any(bad):
+            i = int(doubtful[np.argmax(bad)])
+            raise InertiaError(f"inertias[{i}] is not positive definite (smallest eigenvalue "
+                               f"{eig[np.argmax(bad), 0]:.6g})")
+    return {"J": J, "L1": L1, "L2": L2, "M": M, "N": N, "Z": Z}
+
+
+def _reject(bad: np.ndarray, message: str) -> None:
+    if np.any(bad):
+        raise InertiaError(message.format(int(np.argmax(bad))))
+
+
+def _per_case(value, n: int, name: str) -> np.ndarray:
+    """A scalar or an ``(n,)`` array of finite floats, broadcast to ``(n,)``."""
+    try:
+        array = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise HydrosleighError(f"{name} must be a number or an array of {n} numbers") from exc
+    if array.ndim > 1 or (array.ndim == 1 and array.shape[0] != n):
+        raise HydrosleighError(f"{name} must be a number or have shape ({n},), got shape {array.shape}")
+    bad = ~np.isfinite(np.broadcast_to(array, (n,)))
+    if np.any(bad):
+        raise HydrosleighError(f"{name}[{int(np.argmax(bad))}] must be finite")
+    return np.broadcast_to(array, (n,)).copy()
+
+
+# -- the explicit solution, vectorised ---------------------------------------------------------------------
+def _constants(c: dict) -> dict[str, np.ndarray]:
+    """``D, E`` and ``alpha, beta, c1, c2`` of eq. (pars) (NaN where ``E = 0``, i.e. ``L1 = Z = 0``)."""
+    J, L1, L2, M, Z = c["J"], c["L1"], c["L2"], c["M"], c["Z"]
+    D = M * J - L2**2
+    E = J * Z**2 + 2.0 * L1 * L2 * Z + M * L1**2
+    with np.errstate(divide="ignore", invalid="ignore"):
+        safe_E = np.where(E == 0.0, np.nan, E)
+        root_d = np.sqrt(D)
+        return {
+            "D": D,
+            "E": E,
+            "alpha": -D * Z / safe_E,
+            "beta": D * L1 / safe_E,
+            "c1": root_d * (Z * L2 + M * L1) / safe_E,
+            "c2": root_d * (L1 * L2 + Z * J) / safe_E,
+        }
+
+
+def _solution(c: dict, k: dict, omega0: np.ndarray, v10: np.ndarray) -> dict[str, np.ndarray]:
+    """``energy, A, sigma, tau0, regime`` as :func:`hydrosleigh.sleigh.explicit_solution` finds them."""
+    J, L1, L2, M, Z, D, E = c["J"], c["L1"], c["L2"], c["M"], c["Z"], k["D"], k["E"]
+    energy = 0.5 * (J * omega0**2 + M * v10**2 - 2.0 * L2 * omega0 * v10)
+    A = np.where(energy > 0.0, np.sqrt(np.maximum(2.0 * energy * E, 0.0)) / D, 0.0)
+    A = np.where(E == 0.0, 0.0, A)
+    safe_A = np.where(A > 0.0, A, 1.0)
+    signed_sech = (L1 * omega0 + Z * v10) / (safe_A * np.sqrt(D))
+    tanh0 = ((Z * L2 + M * L1) * v10 - (L1 * L2 + Z * J) * omega0) / (safe_A * D)
+    regime = np.full(omega0.shape, TRANSITION, dtype=np.int8)
+    regime[np.abs(signed_sech) <= ON_LINE_TOLERANCE] = EQUILIBRIUM
+    regime[A == 0.0] = REST
+    regime[E == 0.0] = ALL_EQUILIBRIA
+    moving = regime == TRANSITION
+    sigma = np.where(moving, np.where(signed_sech > 0.0, 1.0, -1.0), 0.0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        tau0 = np.where(moving, np.arcsinh(tanh0 / np.abs(signed_sech)), 0.0)
+    return {"energy": energy, "A": A, "sigma": sigma, "tau0": tau0, "regime": regime}
+
+
+# -- trajectories ---------------------------------------------------------------------------------------
+@dataclass(frozen=True, eq=False)
+class BatchTrajectories:
+    """Exact motions of ``n`` sleighs sampled on a shared grid ``t`` of ``m`` times.
+
+    Attributes
+    ----------
+    t : (m,) array
+    omega, v1, phi, x, y : (n, m) arrays
+        Body velocities, heading and the position of the contact point P.
+    energy, A, sigma, tau0 : (n,) arrays
+        The constants of the explicit solution (``sigma`` as float: ``+-1``, 0 off the transition).
+    regime : (n,) int8 array
+        Index into :data:`REGIMES`.
+    """
+
+    t: np.ndarray
+    omega: np.ndarray
+    v1: np.ndarray
+    phi: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    energy: np.ndarray
+    A: np.ndarray
+    sigma: np.ndarray
+    tau0: np.ndarray
+    regime: np.ndarray
+
+    def __len__(self) -> int:
+        return self.omega.shape[0]
+
+    @property
+    def regime_names(self) -> np.ndarray:
+        return np.asarray(REGIMES)[self.regime]
+
+    @property
+    def time_shift(self) -> np.ndarray:
+        """``-tau0 / A`` in the transition regime, 0 otherwise."""
+        return np.where(self.regime == TRANSITION, -self.tau0 / np.where(self.A > 0.0, self.A, 1.0), 0.0)
+
+
+def trajectories(inertias, omega0, v10, t, phi0=0.0, x0=0.0, y0=0.0) -> BatchTrajectories:
+    """Exact trajectories of ``n`` sleighs from their states at ``t = 0``.
+
+    Parameters
+    ----------
+    inertias : (n, 3, 3) array
+        Total tensors in the layout of DESIGN.md.
+    omega0, v10 : (n,) arrays (or scalars)
+        Initial body velocities.
+    t : (m,) array
+        Strictly increasing times, shared by all cases (negative times allowed).
+    phi0, x0, y0 : scalars or (n,) arrays
+        Initial configuration.
+
+    Returns
+    -------
+    BatchTrajectories
+        Equal to ``PlanarSleigh(inertias[i]).trajectory(omega0[i], v10[i], t, ...)`` to 1e-12.
+    """
+    c = inertia_components(inertias)
+    n = c["J"].shape[0]
+    omega0, v10 = _per_case(omega0, n, "omega0"), _per_case(v10, n, "v10")
+    phi0, x0, y0 = (_per_case(v, n, name) for v, name in ((phi0, "phi0"), (x0, "x0"), (y0, "y0")))
+    t = time_grid(t)
+    k = _constants(c)
+    s = _solution(c, k, omega0, v10)
+    moving = s["regime"] == TRANSITION
+    shape = (n, t.size)
+    omega, v1 = np.empty(shape), np.empty(shape)
+    phi, x, y = np.empty(shape), np.empty(shape), np.empty(shape)
+    still = np.flatnonzero(~moving)
+    omega[still], v1[still] = omega0[still, None], v10[still, None]
+    phi[still], x[still], y[still] = uniform_positions(
+        omega0[still, None], v10[still, None], t[None, :], phi0[still, None], x0[still, None], y0[still, None]
+    )
+    columns = {**c, **k, **s, "phi0": phi0, "x0": x0, "y0": y0}
+    for rows in _transition_chunks(columns, np.flatnonzero(moving), t.size):
+        p = {name: value[rows] for name, value in columns.items()}
+        T = p["A"][:, None] * t + p["tau0"][:, None]
+        omega[rows] = p["A"][:, None] * (p["alpha"][:, None] * np.tanh(T) + (p["sigma"] * p["c1"])[:, None] * sech(T))
+        v1[rows] = p["A"][:, None] * (p["beta"][:, None] * np.tanh(T) + (p["sigma"] * p["c2"])[:, None] * sech(T))
+        phi[rows], x[rows], y[rows] = transition_configuration_arrays(
+            *(p[name] for name in ("A", "tau0", "sigma", "alpha", "beta", "c1", "c2", "Z", "L1", "D",
+                                   "phi0", "x0", "y0")), t,
+        )
+    return BatchTrajectories(t=t, omega=omega, v1=v1, phi=phi, x=x, y=y, energy=s["energy"], A=s["A"],
+                             sigma=s["sigma"], tau0=s["tau0"], regime=s["regime"])
+
+
+def _transition_chunks(columns: dict, moving: np.ndarray, samples: int):
+    """Index arrays of transition cases in chunks of similar panel needs (sorted by ``A / width``)."""
+    if moving.size == 0:
+        return
+    need = columns["A"][moving] / panel_widths(columns["alpha"][moving], columns["c1"][moving])
+    ordered = moving[np.argsort(need, kind="stable")]
+    size = max(1, _CHUNK_ELEMENTS // max(samples, 1))
+    for start in range(0, ordered.size, size):
+        yield ordered[start:start + size]
+
+
+# -- asymptotic data ------------------------------------------------------------------------------------
+ASYMPTOTIC_FIELDS = (
+    "J", "L1", "L2", "M", "N", "Z", "D", "E", "alpha", "beta", "c1", "c2", "radius", "center_point_x",
+    "center_point_y", "center_distance", "turning_angle", "loops", "limit_rotation", "past_rotation",
+    "stability_rate", "has_invariant_measure",
+)
+INITIAL_FIELDS = ("energy", "A", "sigma", "time_shift", "regime", "past_center_x", "past_center_y",
+                  "limit_center_x", "limit_center_y")
+
+
+def asymptotics(inertias, omega0=None, v10=None, phi0=0.0, x0=0.0, y0=0.0) -> dict[str, np.ndarray]:
+    """Asymptotic data of ``n`` sleighs: a dict of ``(n,)`` arrays, one per field of
+    :class:`hydrosleigh.sleigh.Asymptotics` (the JSON contract of DESIGN.md).
+
+    Fields (:data:`ASYMPTOTIC_FIELDS`): ``J .. Z, D, E``; ``alpha, beta, c1, c2`` (eq. pars);
+    ``radius = |L1/Z|`` (eq. rad); ``center_point_x/_y``, the body coordinates ``(0, -L1/Z)`` of the
+    point C; ``center_distance`` (Theorem 4.2, eq. E:distance_sqd); ``turning_angle = |c1| pi`` and
+    ``loops`` (``Z = 0``, ``L1 != 0`` only); ``limit_rotation`` / ``past_rotation`` as ``+1``
+    (counterclockwise), ``-1`` (clockwise) or ``0`` (straight lines), see :data:`ROTATION_CODES`;
+    ``stability_rate = E/D``; ``has_invariant_measure`` (bool). Undefined values are NaN.
+
+    With ``omega0`` and ``v10`` also :data:`INITIAL_FIELDS`: ``energy, A, sigma, time_shift``, the
+    ``regime`` code (:data:`REGIMES`), the signed turning angle ``sigma c1 pi``, and the centres of the
+    past and future limit circles in the plane (``Z != 0`` and transition only).
+    """
+    c = inertia_components(inertias)
+    k = _constants(c)
+    out = _initial_free(c, k)
+    if (omega0 is None) != (v10 is None):
+        raise HydrosleighError("asymptotics: give both omega0 and v10, or neither")
+    if omega0 is None:
+        return out
+    n = c["J"].shape[0]
+    omega0, v10 = _per_case(omega0, n, "omega0"), _per_case(v10, n, "v10")
+    phi0, x0, y0 = (_per_case(v, n, name) for v, name in ((phi0, "phi0"), (x0, "x0"), (y0, "y0")))
+    s = _solution(c, k, omega0, v10)
+    moving = s["regime"] == TRANSITION
+    out.update(energy=s["energy"], A=s["A"], sigma=s["sigma"], regime=s["regime"],
+               time_shift=np.where(moving, -s["tau0"] / np.where(moving, s["A"], 1.0), 0.0))
+    signed = moving & ~np.isnan(out["turning_angle"])
+    out["turning_angle"] = np.where(signed, s["sigma"] * k["c1"] * np.pi, out["turning_angle"])
+    out.update(_limit_centers({**c, **k, **s, "phi0": phi0, "x0": x0, "y0": y0}, moving & (c["Z"] != 0.0)))
+    return out
+
+
+def _initial_free(c: dict, k: dict) -> dict[str, np.ndarray]:
+    """The fields of :func:`hydrosleigh.sleigh.asymptotics.asymptotic_data`, vectorised."""
+    L1, Z, D, E = c["L1"], c["Z"], k["D"], k["E"]
+    curved = Z != 0.0
+    safe_Z = np.where(curved, Z, 1.0)
+    nan = np.full(Z.shape, np.nan)
+    alpha, c1 = k["alpha"], k["c1"]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = cosh_minus_cos_over_sinh(np.pi * alpha, np.pi * c1)
+        d_squared = 2.0 * np.pi * D / safe_Z**2 * (alpha * ratio) / (c1**2 + alpha**2)
+    turning = np.where(~curved & (L1 != 0.0), np.abs(c1) * np.pi, np.nan)
+    return {
+        **c,
+        "D": D,
+        "E": E,
+        "alpha": alpha,
+        "beta": k["beta"],
+        "c1": c1,
+        "c2": k["c2"],
+        "radius": np.where(curved, np.abs(L1 / safe_Z), np.nan),
+        "center_point_x": np.where(curved, 0.0, np.nan),
+        "center_point_y": np.where(curved, -L1 / safe_Z, np.nan),
+        "center_distance": np.where(curved, np.sqrt(d_squared), nan),
+        "turning_angle": turning,
+        "loops": np.floor(turning / (2.0 * np.pi)),
+        "limit_rotation": -np.sign(Z).astype(np.int8),  # lim omega = A alpha, alpha = -D Z / E
+        "past_rotation": np.sign(Z).astype(np.int8),
+        "stability_rate": np.where(E != 0.0, E / D, np.nan),
+        "has_invariant_measure": (L1 == 0.0) & (Z == 0.0),
+    }
+
+
+def _limit_centers(p: dict, where: np.ndarray) -> dict[str, np.ndarray]:
+    """Positions of C as ``T -> -inf`` and ``T -> +inf`` (past and future limit centres), NaN elsewhere.
+
+    C is frozen to machine precision beyond ``|T| = T_CUT``; the samples are taken at
+    ``T = +-(T_CUT + 1)``.
+    """
+    n = p["Z"].shape[0]
+    out = {name: np.full(n, np.nan) for name in INITIAL_FIELDS[5:]}
+    rows = np.flatnonzero(where)
+    if rows.size == 0:
+        return out
+    q = {name: value[rows] for name, value in p.items()}
+    T_ends = np.array([-(T_CUT + 1.0), T_CUT + 1.0])
+    t = (T_ends[None, :] - q["tau0"][:, None]) / q["A"][:, None]  # (r, 2), per case
+    phi, x, y = transition_configuration_arrays(
+        *(q[name] for name in ("A", "tau0", "sigma", "alpha", "beta", "c1", "c2", "Z", "L1", "D",
+                               "phi0", "x0", "y0")), t,
+    )
+    offset = (-q["L1"] / q["Z"])[:, None]
+    cx, cy = x - offset * np.sin(phi), y + offset * np.cos(phi)
+    out["past_center_x"][rows], out["past_center_y"][rows] = cx[:, 0], cy[:, 0]
+    out["limit_center_x"][rows], out["limit_center_y"][rows] = cx[:, 1], cy[:, 1]
+    return out
