@@ -15,7 +15,7 @@ import sys
 from ..errors import HydrosleighError, OptionalDependencyError
 
 # Subcommand modules, in the order of `hydrosleigh --help`.
-COMMANDS = ("simulate", "asymptotics")
+COMMANDS = ("simulate", "asymptotics", "figures", "animate", "report")
 
 
 class _Parser(argparse.ArgumentParser):

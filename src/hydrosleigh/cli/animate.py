@@ -1,0 +1,39 @@
+"""``hydrosleigh animate [SCENARIO] -o sleigh.gif``: an animation of the moving sleigh."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ..errors import HydrosleighError
+from ..scenario import load_scenario
+
+
+def register(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "animate", help="animate a scenario: the body, its blade, its trail and the limit circles",
+        description="Write an animation of the scenario's motion (.gif with Pillow, .mp4 with ffmpeg).",
+    )
+    parser.add_argument("scenario", nargs="?", help="scenario TOML file (default: the built-in example)")
+    parser.add_argument("-o", "--output", default="sleigh.gif", metavar="FILE",
+                        help="output file, .gif or .mp4 (default: sleigh.gif)")
+    parser.add_argument("--frames", type=int, default=80, help="number of frames (default 80)")
+    parser.add_argument("--fps", type=float, default=15.0, help="frames per second (default 15)")
+    parser.add_argument("--dpi", type=float, default=80.0, help="resolution (default 80)")
+    parser.set_defaults(handler=run)
+
+
+def run(args) -> int:
+    from ..plots import animate
+
+    for name in ("fps", "dpi"):
+        if not getattr(args, name) > 0:
+            raise HydrosleighError(f"--{name} must be positive, got {getattr(args, name)}")
+    scenario = load_scenario(args.scenario)
+    trajectory = scenario.trajectory()
+    output = Path(args.output)
+    if output.is_dir():
+        raise HydrosleighError(f"-o {output}: is a directory, expected a file")
+    animate(trajectory, scenario.asymptotics(), scenario.geometry, output, frames=args.frames, fps=args.fps,
+            dpi=args.dpi)
+    print(f"hydrosleigh animate: {scenario.source}: wrote {output} ({min(args.frames, trajectory.t.size)} frames)")
+    return 0

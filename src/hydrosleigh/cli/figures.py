@@ -1,0 +1,32 @@
+"""``hydrosleigh figures [--out DIR] [--format png|svg|pdf]``: the reference paper's figures."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ..errors import HydrosleighError
+
+
+def register(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "figures", help="draw the reference paper's figures (Figs. 1-3) and a captions file",
+        description="Draw Figs. 1a-b, 2a-b and 3a-c of the reference paper into DIR, with captions.txt "
+                    "stating the parameters. Only those files are written (atomically).",
+    )
+    parser.add_argument("--out", default="figures", metavar="DIR", help="output directory (default: ./figures)")
+    parser.add_argument("--format", choices=("png", "svg", "pdf"), default="png", help="file format (default png)")
+    parser.set_defaults(handler=run)
+
+
+def run(args) -> int:
+    from ..plots import write_paper_figures
+
+    out = Path(args.out)
+    if out.exists() and not out.is_dir():
+        raise HydrosleighError(f"--out {out}: exists and is not a directory")
+    out.mkdir(parents=True, exist_ok=True)
+    figures = write_paper_figures(out, args.format)
+    print(f"hydrosleigh figures: wrote {len(figures)} figures and captions.txt to {out}")
+    for figure in figures:
+        print(f"  {figure.name}")
+    return 0

@@ -1,0 +1,67 @@
+"""Atomic file output for figures and animations (text and bytes: :mod:`hydrosleigh._atomic`)."""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import os
+import tempfile
+from pathlib import Path
+
+from .._atomic import atomic_write_bytes
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+@contextlib.contextmanager
+def atomic_path(path):
+    """Yield a temporary path beside ``path``; when the block succeeds, rename it onto ``path``.
+
+    For writers that need a file name (the animation writers). The temporary name keeps the target's
+    suffix, by which writers choose their format. On an exception it is removed and ``path`` is left
+    untouched. The directory of ``path`` must exist.
+    """
+    target = Path(path)
+    handle, temporary = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=target.suffix)
+    os.close(handle)
+    try:
+        yield Path(temporary)
+        os.chmod(temporary, 0o666 & ~_umask())
+        os.replace(temporary, target)
+    except BaseException:
+        with contextlib.suppress(FileNotFoundError):
+            os.unlink(temporary)
+        raise
+
+
+def figure_bytes(figure, format: str = "png", dpi: float | None = None) -> bytes:
+    """The figure rendered in ``format`` (``png``, ``svg``, ``pdf``...)."""
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format=format, **({} if dpi is None else {"dpi": dpi}))
+    return buffer.getvalue()
+
+
+def save_figure(figure, path, *, format: str | None = None, dpi: float | None = None) -> Path:
+    """Save a matplotlib ``figure`` to ``path`` atomically and return the path.
+
+    Parameters
+    ----------
+    figure : matplotlib.figure.Figure
+    path : str or os.PathLike
+    format : str, optional
+        ``"png"``, ``"svg"``, ``"pdf"``...; by default from the suffix of ``path`` (PNG without one).
+    dpi : float, optional
+        Resolution of raster output (matplotlib's default when omitted).
+    """
+    return atomic_write_bytes(path, figure_bytes(figure, format or Path(path).suffix.lstrip(".") or "png", dpi))
+
+
+def save_if_asked(figure, path):
+    """Save ``figure`` to ``path`` (atomically) unless ``path`` is ``None``; return the figure."""
+    if path is not None:
+        save_figure(figure, path)
+    return figure

@@ -1,0 +1,76 @@
+"""The path of the contact point on the plane (Fig. 2b of the reference paper)."""
+
+from __future__ import annotations
+
+from ._draw import (
+    PATH_COLOR,
+    body_size,
+    draw_body,
+    draw_limit_circles,
+    figure_and_axes,
+    sample_indices,
+)
+from ._files import save_figure, save_if_asked
+
+
+def path_figure(trajectory, asymptotics=None, geometry=None, *, outlines=9, ax=None, title=None, path=None):
+    """The path of the blade's contact point P with the body drawn at intervals (Fig. 2b).
+
+    Parameters
+    ----------
+    trajectory : hydrosleigh.Trajectory
+        A planar trajectory (``.x``, ``.y``, ``.phi``).
+    asymptotics : hydrosleigh.sleigh.Asymptotics, optional
+        With ``limit_centers`` (computed from initial data with ``Z != 0``), the past and future limit
+        circles of P are drawn, their centres marked and the distance ``center_distance`` annotated.
+    geometry : EllipticSleigh or RigidSleigh, optional
+        The body: its outline (ellipses) and its centre of mass (a dot) are drawn ``outlines`` times
+        along the path; without it only the blade is drawn.
+    outlines : int or sequence of int
+        How many copies of the body to draw, evenly spaced in time; or the sample indices at which to
+        draw them.
+    ax : matplotlib.axes.Axes, optional
+    title : str, optional
+    path : str or os.PathLike, optional
+        Also save the figure there (atomically; the format from the suffix).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The path of P is the line with gid ``contact-path``; the circles are patches with the gids
+        ``limit-circle-past`` and ``limit-circle-future``.
+    """
+    figure, ax = figure_and_axes(ax)
+    ax.plot(trajectory.x, trajectory.y, color=PATH_COLOR, linewidth=1.2, gid="contact-path",
+            label="contact point P")
+    blade = 0.6 * body_size(geometry)
+    indices = sample_indices(outlines, trajectory.t.size) if isinstance(outlines, int) else outlines
+    for index in indices:
+        draw_body(ax, geometry, trajectory.phi[index], trajectory.x[index], trajectory.y[index],
+                  blade_length=blade, alpha=0.55)
+    draw_limit_circles(ax, asymptotics)
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set(xlabel="x", ylabel="y", title=title or "Path of the contact point")
+    ax.legend(loc="best", fontsize=8)
+    return save_if_asked(figure, path)
+
+
+def save_trajectory_png(trajectory, asymptotics, path, geometry=None, *, dpi: float = 120):
+    """The picture ``hydrosleigh simulate`` writes: :func:`path_figure` saved as PNG at ``path``.
+
+    Parameters
+    ----------
+    trajectory : hydrosleigh.Trajectory
+    asymptotics : Asymptotics or None
+    path : str or os.PathLike
+        Written atomically.
+    geometry : optional
+        The body, to draw its outline along the path.
+    dpi : float
+
+    Returns
+    -------
+    pathlib.Path
+    """
+    figure = path_figure(trajectory, asymptotics, geometry)
+    return save_figure(figure, path, format="png", dpi=dpi)

@@ -1,0 +1,73 @@
+import numpy as np
+from PIL import Image
+
+import hydrosleigh as hs
+from hydrosleigh.plots import path_figure, save_trajectory_png
+from hydrosleigh.plots._draw import BODY_COLOR
+
+
+def test_contact_path_equals_the_trajectory(motion, body, lines_by_gid):
+    trajectory, asymptotics = motion
+    figure = path_figure(trajectory, asymptotics, body)
+    assert len(figure.axes) == 1
+    (line,) = lines_by_gid(figure, "contact-path")
+    np.testing.assert_array_equal(line.get_xdata(), trajectory.x)
+    np.testing.assert_array_equal(line.get_ydata(), trajectory.y)
+
+
+def test_limit_circles_have_the_computed_radius_and_centres(motion, body, patches_by_gid, lines_by_gid):
+    trajectory, asymptotics = motion
+    figure = path_figure(trajectory, asymptotics, body)
+    for name, centre in zip(("past", "future"), asymptotics.limit_centers, strict=True):
+        (circle,) = patches_by_gid(figure, f"limit-circle-{name}")
+        assert circle.radius == asymptotics.radius
+        np.testing.assert_array_equal(circle.center, centre)
+        (marker,) = lines_by_gid(figure, f"limit-center-{name}")
+        np.testing.assert_array_equal(marker.get_xydata()[0], centre)
+    assert f"d = {asymptotics.center_distance:.4g}" in [text.get_text() for text in figure.axes[0].texts]
+
+
+def test_drawn_circles_are_where_the_motion_ends_up(sleigh, body, patches_by_gid):
+    # independent of the figure code: far from the transition P runs on the drawn circles
+    omega0, v10 = 0.3, -1.0
+    sol = sleigh.solution(omega0, v10)
+    t = sol.time_shift + np.array([-30.0, -25.0, 0.0, 25.0, 30.0]) / sol.A
+    numeric = sleigh.trajectory(omega0, v10, t, method="numeric")
+    figure = path_figure(numeric, sleigh.asymptotics(omega0, v10), body)
+    for name, index in (("past", [0, 1]), ("future", [3, 4])):
+        (circle,) = patches_by_gid(figure, f"limit-circle-{name}")
+        distance = np.hypot(numeric.x[index] - circle.center[0], numeric.y[index] - circle.center[1])
+        np.testing.assert_allclose(distance, circle.radius, rtol=1e-6)
+
+
+def test_body_outlines_at_intervals(motion, body):
+    trajectory, asymptotics = motion
+    figure = path_figure(trajectory, asymptotics, body, outlines=5)
+    outlines = [line for line in figure.axes[0].get_lines() if line.get_color() == BODY_COLOR]
+    assert len(outlines) == 5
+    # each outline is the ellipse moved rigidly: its points keep the semi-axes' extremes from P
+    index = 0
+    distances = np.hypot(outlines[0].get_xdata() - trajectory.x[index], outlines[0].get_ydata() - trajectory.y[index])
+    np.testing.assert_allclose([distances.min(), distances.max()], [body.semi_axes[1], body.semi_axes[0]], rtol=1e-3)
+    figure = path_figure(trajectory, asymptotics, body, outlines=[0, 10, 20])
+    assert len([line for line in figure.axes[0].get_lines() if line.get_color() == BODY_COLOR]) == 3
+
+
+def test_no_circles_without_initial_data_or_for_classical_sleighs(motion, patches_by_gid):
+    trajectory, _ = motion
+    figure = path_figure(trajectory)
+    assert patches_by_gid(figure, "limit-circle-future") == []
+    classical = hs.PlanarSleigh(hs.PlanarInertia(J=2.25, L1=1.0, L2=0.0, M=1.0, N=1.0, Z=0.0))
+    t = np.linspace(-10.0, 10.0, 50)
+    figure = path_figure(classical.trajectory(1.0, 0.0, t), classical.asymptotics(1.0, 0.0))
+    assert patches_by_gid(figure, "limit-circle-future") == []
+
+
+def test_save_trajectory_png(motion, tmp_path):
+    trajectory, asymptotics = motion
+    target = tmp_path / "trajectory.png"
+    target.write_bytes(b"old")
+    assert save_trajectory_png(trajectory, asymptotics, target) == target
+    with Image.open(target) as image:
+        assert image.format == "PNG" and image.size[0] > 100
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["trajectory.png"]  # no temporary left
