@@ -27,11 +27,10 @@ def test_writes_the_figures_and_captions_only(tmp_path):
 
 
 def test_fig2_parameters_match_the_papers_assumptions():
-    sleigh, trajectory, asymptotics, indices = fig2_motion(300)
+    sleigh, trajectory, asymptotics = fig2_motion(300)
     assert sleigh.inertia.L1 > 0 and sleigh.inertia.Z > 0  # Fig. 2a: L1, Z > 0
     assert asymptotics.regime == "transition"
     assert asymptotics.limit_rotation != asymptotics.past_rotation  # opposite directions (Fig. 2b)
-    assert 0 < len(indices) < 10
     assert FIG2_SLEIGH.center == (0.0, 0.0)
     assert np.all(np.diff(trajectory.t) > 0)
 

@@ -4,6 +4,7 @@ from PIL import Image
 import hydrosleigh as hs
 from hydrosleigh.plots import path_figure, save_trajectory_png
 from hydrosleigh.plots._draw import BODY_COLOR
+from hydrosleigh.plots.path import TRANSITION_WINDOW, outline_indices
 
 
 def test_contact_path_equals_the_trajectory(motion, body, lines_by_gid):
@@ -40,17 +41,23 @@ def test_drawn_circles_are_where_the_motion_ends_up(sleigh, body, patches_by_gid
         np.testing.assert_allclose(distance, circle.radius, rtol=1e-6)
 
 
-def test_body_outlines_at_intervals(motion, body):
+def test_body_outlines_at_intervals_during_the_transition(motion, body):
     trajectory, asymptotics = motion
     figure = path_figure(trajectory, asymptotics, body, outlines=5)
     outlines = [line for line in figure.axes[0].get_lines() if line.get_color() == BODY_COLOR]
     assert len(outlines) == 5
-    # each outline is the ellipse moved rigidly: its points keep the semi-axes' extremes from P
-    index = 0
-    distances = np.hypot(outlines[0].get_xdata() - trajectory.x[index], outlines[0].get_ydata() - trajectory.y[index])
-    np.testing.assert_allclose([distances.min(), distances.max()], [body.semi_axes[1], body.semi_axes[0]], rtol=1e-3)
+    indices = outline_indices(trajectory, asymptotics, 5)
+    phase = asymptotics.A * (trajectory.t[indices] - asymptotics.time_shift)
+    assert np.all(np.abs(phase) <= TRANSITION_WINDOW) and len(set(indices)) == 5
+    # each outline is the ellipse moved rigidly: from P its nearest and farthest points are B and A away
+    for line, index in zip(outlines, indices, strict=True):
+        distances = np.hypot(line.get_xdata() - trajectory.x[index], line.get_ydata() - trajectory.y[index])
+        np.testing.assert_allclose([distances.min(), distances.max()], [body.semi_axes[1], body.semi_axes[0]],
+                                   rtol=1e-3)
     figure = path_figure(trajectory, asymptotics, body, outlines=[0, 10, 20])
     assert len([line for line in figure.axes[0].get_lines() if line.get_color() == BODY_COLOR]) == 3
+    # without a transition: evenly over the whole trajectory
+    np.testing.assert_array_equal(outline_indices(trajectory, None, 3), [0, 120, 239])
 
 
 def test_no_circles_without_initial_data_or_for_classical_sleighs(motion, patches_by_gid):

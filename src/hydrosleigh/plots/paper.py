@@ -48,7 +48,7 @@ def describe_inertia(inertia) -> str:
 
 
 def fig2_motion(samples: int = 1500):
-    """``(sleigh, trajectory, asymptotics, outline indices)`` for Fig. 2b."""
+    """``(sleigh, trajectory, asymptotics)`` for Fig. 2b."""
     sleigh = PlanarSleigh(FIG2_SLEIGH.total_inertia())
     sol = sleigh.solution(*FIG2_INITIAL)
     if sol.regime != TRANSITION:  # pragma: no cover - fixed parameters
@@ -57,10 +57,7 @@ def fig2_motion(samples: int = 1500):
     period = 2.0 * np.pi / abs(sol.A * sol.alpha)  # of the limit rotation omega -> A alpha
     span = 4.0 / sol.A + FIG2_TURNS * period
     t = np.linspace(sol.time_shift - span, sol.time_shift + span, samples)
-    trajectory = sleigh.trajectory(*FIG2_INITIAL, t)
-    window = np.abs(t - sol.time_shift) <= 2.5 / sol.A
-    indices = np.flatnonzero(window)[:: max(1, int(window.sum()) // 6)]
-    return sleigh, trajectory, asymptotics, indices
+    return sleigh, sleigh.trajectory(*FIG2_INITIAL, t), asymptotics
 
 
 def _fig1(out: Path, fmt: str):
@@ -75,9 +72,9 @@ def _fig1(out: Path, fmt: str):
 
 
 def _fig2(out: Path, fmt: str):
-    sleigh, trajectory, asymptotics, indices = fig2_motion()
+    sleigh, trajectory, asymptotics = fig2_motion()
     phase_portrait(sleigh, path=out / f"fig2a_phase_portrait.{fmt}")
-    path_figure(trajectory, asymptotics, FIG2_SLEIGH, outlines=indices, title="Trajectory of the elliptic sleigh",
+    path_figure(trajectory, asymptotics, FIG2_SLEIGH, title="Trajectory of the elliptic sleigh",
                 path=out / f"fig2b_path.{fmt}")
     common = f"{describe_ellipse(FIG2_SLEIGH)}; total inertia {describe_inertia(sleigh.inertia)}"
     return [

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import numpy as np
+
+from ..sleigh.explicit import TRANSITION
 from ._draw import (
     PATH_COLOR,
     body_size,
@@ -12,8 +15,24 @@ from ._draw import (
 )
 from ._files import save_figure, save_if_asked
 
+TRANSITION_WINDOW = 2.5  # default outlines are drawn where |A (t - time_shift)| <= TRANSITION_WINDOW
 
-def path_figure(trajectory, asymptotics=None, geometry=None, *, outlines=9, ax=None, title=None, path=None):
+
+def outline_indices(trajectory, asymptotics, count: int) -> np.ndarray:
+    """``count`` sample indices evenly spaced in time, within the transition when there is one.
+
+    The transition is ``|A (t - time_shift)| <= TRANSITION_WINDOW`` (from ``asymptotics``); outside it the
+    body only turns on its limit circles, and copies drawn there would hide the path.
+    """
+    t = trajectory.t
+    if asymptotics is not None and asymptotics.regime == TRANSITION and asymptotics.A:
+        window = np.flatnonzero(np.abs(asymptotics.A * (t - asymptotics.time_shift)) <= TRANSITION_WINDOW)
+        if window.size >= count:
+            return window[sample_indices(count, window.size)]
+    return sample_indices(count, t.size)
+
+
+def path_figure(trajectory, asymptotics=None, geometry=None, *, outlines=7, ax=None, title=None, path=None):
     """The path of the blade's contact point P with the body drawn at intervals (Fig. 2b).
 
     Parameters
@@ -27,8 +46,8 @@ def path_figure(trajectory, asymptotics=None, geometry=None, *, outlines=9, ax=N
         The body: its outline (ellipses) and its centre of mass (a dot) are drawn ``outlines`` times
         along the path; without it only the blade is drawn.
     outlines : int or sequence of int
-        How many copies of the body to draw, evenly spaced in time; or the sample indices at which to
-        draw them.
+        How many copies of the body to draw (see :func:`outline_indices`); or the sample indices at
+        which to draw them.
     ax : matplotlib.axes.Axes, optional
     title : str, optional
     path : str or os.PathLike, optional
@@ -44,7 +63,7 @@ def path_figure(trajectory, asymptotics=None, geometry=None, *, outlines=9, ax=N
     ax.plot(trajectory.x, trajectory.y, color=PATH_COLOR, linewidth=1.2, gid="contact-path",
             label="contact point P")
     blade = 0.6 * body_size(geometry)
-    indices = sample_indices(outlines, trajectory.t.size) if isinstance(outlines, int) else outlines
+    indices = outline_indices(trajectory, asymptotics, outlines) if isinstance(outlines, int) else outlines
     for index in indices:
         draw_body(ax, geometry, trajectory.phi[index], trajectory.x[index], trajectory.y[index],
                   blade_length=blade, alpha=0.55)
