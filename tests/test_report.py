@@ -55,6 +55,11 @@ def test_without_initial_data():
     assert fmt(SLEIGH.asymptotics().center_distance) in page
 
 
+def test_initial_data_need_times():
+    with pytest.raises(hs.HydrosleighError, match="time grid"):
+        render_report(SLEIGH, INITIAL)
+
+
 def test_classical_sleigh_without_geometry():
     classical = hs.PlanarSleigh(hs.PlanarInertia(J=2.25, L1=1.0, L2=0.0, M=1.0, N=1.0, Z=0.0))
     page = render_report(classical, Initial(omega=1.0, v1=0.0), np.linspace(-10, 10, 101))

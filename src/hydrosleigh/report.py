@@ -17,6 +17,7 @@ import numpy as np
 
 from . import __version__
 from ._atomic import atomic_write_text
+from .errors import HydrosleighError
 from .sleigh.explicit import TRANSITION
 
 TITLE = "hydrosleigh report"
@@ -221,6 +222,8 @@ def render_report(sleigh, initial=None, times=None, geometry=None, *, source: st
         Where the data came from (a scenario path), printed at the top.
     title : str
     """
+    if initial is not None and times is None:
+        raise HydrosleighError("report: a time grid (times) is needed with initial data")
     if initial is None:
         asymptotics = sleigh.asymptotics()
     else:
@@ -228,9 +231,9 @@ def render_report(sleigh, initial=None, times=None, geometry=None, *, source: st
     parts = [f"<h1>{html.escape(title)}</h1>",
              f"<p>Source: {html.escape(source or 'library objects')}; hydrosleigh {__version__}.</p>",
              _inertia_section(sleigh, geometry), _asymptotics_section(asymptotics)]
-    if initial is not None and times is not None:
+    if initial is not None:
         parts += _motion_sections(sleigh, initial, np.asarray(times), geometry, asymptotics)
-    elif initial is None:
+    else:
         parts.append("<p>No initial data: no trajectory, figures of the motion or verification.</p>")
     if asymptotics.regime not in (None, TRANSITION):
         parts.append(f"<p>The motion is {html.escape(asymptotics.regime)}: no transition between limit motions.</p>")
