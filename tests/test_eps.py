@@ -9,7 +9,7 @@ from hydrosleigh.errors import ConstraintError, HydrosleighError, InertiaError
 from hydrosleigh.inertia import spatial_rigid_inertia
 from hydrosleigh.lie import se3
 
-from conftest import lagrange_dalembert_planar, random_spd
+from hydro_testing import lagrange_dalembert_planar, random_spd
 
 
 # -- validation ----------------------------------------------------------------------------------
@@ -224,3 +224,37 @@ def test_scipy_rotation_roundtrip_of_reconstruction(rng):
     traj = system.simulate(xi0, t, rtol=1e-12, atol=1e-14)
     expected = Rotation.from_rotvec(np.outer(t * 0.7, [0, 0, 1])).as_matrix()
     assert np.allclose(traj.orientation, expected, atol=1e-9)
+
+
+# -- hypothesis properties -----------------------------------------------------------------------
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+
+@settings(max_examples=50, deadline=None)
+@given(st.integers(0, 2**32 - 1), st.sampled_from([("se2", 1), ("se3", 1), ("se3", 2), ("se3", 0)]))
+def test_vector_field_conserves_energy_and_constraints(seed, case):
+    """dH/dt = <I^-1 mu, mu'> = 0 and d/dt <nu, xi> = 0 on the constraint subspace (1e-11 relative)."""
+    algebra, n_constraints = case
+    rng = np.random.default_rng(seed)
+    dim = 3 if algebra == "se2" else 6
+    system = EPSSystem(algebra, random_spd(rng, dim), constraints=list(rng.normal(size=(n_constraints, dim))))
+    mu = system.project(rng.normal(size=dim))
+    rate = system.vector_field(mu)
+    scale = np.linalg.norm(mu) ** 2 * np.linalg.norm(system.velocity(mu)) + 1e-300
+    assert abs(system.velocity(mu) @ rate) <= 1e-11 * scale
+    if n_constraints:
+        assert np.max(np.abs(system.constraint_residual(system.velocity(rate)))) <= 1e-11 * scale
+    assert system.energy(mu) >= 0.0
+
+
+@settings(max_examples=50, deadline=None)
+@given(st.integers(0, 2**32 - 1))
+def test_planar_inertia_roundtrip_and_positivity(seed):
+    from hydrosleigh import PlanarInertia
+
+    rng = np.random.default_rng(seed)
+    matrix = random_spd(rng, 3, 100.0)
+    inertia = PlanarInertia.from_matrix(matrix)
+    assert np.allclose(inertia.matrix, 0.5 * (matrix + matrix.T), atol=1e-13)
+    assert inertia.D > 0.0 and inertia.E >= 0.0

@@ -6,7 +6,7 @@ import pytest
 from hydrosleigh import EllipticSleigh, PlanarInertia, PlanarSleigh
 from hydrosleigh.sleigh import center_distance
 
-from conftest import random_spd
+from hydro_testing import random_spd
 
 
 def engine_limits(sleigh, omega0, v10, span_T=45.0):

@@ -7,7 +7,7 @@ from scipy.integrate import solve_ivp
 from hydrosleigh import PlanarInertia, PlanarSleigh
 from hydrosleigh.errors import InertiaError
 
-from conftest import random_spd
+from hydro_testing import random_spd
 
 
 def random_sleigh(rng):

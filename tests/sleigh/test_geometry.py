@@ -7,7 +7,7 @@ from hydrosleigh import EllipticSleigh, RigidSleigh
 from hydrosleigh.errors import HydrosleighError, ShapeError
 from hydrosleigh.inertia import planar_rigid_inertia, transport_planar
 
-from conftest import random_spd
+from hydro_testing import random_spd
 
 
 def test_rigid_body_tensor_of_the_paper():

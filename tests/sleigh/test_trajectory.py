@@ -7,7 +7,7 @@ from scipy.integrate import solve_ivp
 from hydrosleigh import PlanarInertia, PlanarSleigh
 from hydrosleigh.errors import HydrosleighError
 
-from conftest import lagrange_dalembert_planar, random_spd
+from hydro_testing import lagrange_dalembert_planar, random_spd
 
 
 def lagrange_dalembert_reference(inertia, omega0, v10, t, phi0, x0, y0):

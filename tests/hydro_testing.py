@@ -1,0 +1,35 @@
+"""Helpers shared by the tests (importable because pyproject sets pytest's pythonpath to tests/)."""
+
+import numpy as np
+
+
+def random_spd(rng: np.random.Generator, n: int, condition: float = 20.0) -> np.ndarray:
+    """A random symmetric positive-definite matrix with eigenvalues in [1, condition]."""
+    q, _ = np.linalg.qr(rng.normal(size=(n, n)))
+    return q @ np.diag(rng.uniform(1.0, condition, size=n)) @ q.T
+
+
+def lagrange_dalembert_planar(inertia):
+    """An independent derivation of the planar sleigh: sympy's LagrangesMethod in (x, y, phi) with the
+    nonholonomic constraint v2 = 0 and the Lagrangian 1/2 xi^T I xi, xi = (phi', v1, v2).
+
+    Returns ``f(state) -> (q', q'', lambda)`` for ``state = (x, y, phi, x', y', phi')``, solving sympy's
+    full mass matrix numerically (much faster than lambdifying its symbolic inverse).
+    """
+    import sympy as sp
+    from sympy.physics.mechanics import LagrangesMethod, dynamicsymbols
+
+    x, y, phi = dynamicsymbols("x y phi")
+    time = sp.Symbol("t")
+    xd, yd, phid = (sp.diff(q, time) for q in (x, y, phi))
+    xi = sp.Matrix([phid, xd * sp.cos(phi) + yd * sp.sin(phi), -xd * sp.sin(phi) + yd * sp.cos(phi)])
+    method = LagrangesMethod((xi.T * sp.Matrix(inertia) * xi)[0] / 2, [x, y, phi], nonhol_coneqs=[xi[2]])
+    method.form_lagranges_equations()
+    state = [x, y, phi, xd, yd, phid]
+    mass = sp.lambdify(state, method.mass_matrix_full, "numpy")
+    forcing = sp.lambdify(state, method.forcing_full, "numpy")
+
+    def evaluate(s):
+        return np.linalg.solve(np.asarray(mass(*s), float), np.asarray(forcing(*s), float).ravel())
+
+    return evaluate
