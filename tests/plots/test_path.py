@@ -1,9 +1,10 @@
 import numpy as np
+import pytest
 from PIL import Image
 
 import hydrosleigh as hs
 from hydrosleigh.plots import path_figure, save_trajectory_png
-from hydrosleigh.plots._draw import BODY_COLOR
+from hydrosleigh.plots._draw import BODY_COLOR, body_outline
 from hydrosleigh.plots.path import TRANSITION_WINDOW, outline_indices
 
 
@@ -78,3 +79,19 @@ def test_save_trajectory_png(motion, tmp_path):
     with Image.open(target) as image:
         assert image.format == "PNG" and image.size[0] > 100
     assert sorted(p.name for p in tmp_path.iterdir()) == ["trajectory.png"]  # no temporary left
+
+
+def test_outline_of_a_rigid_sleigh_with_a_planar_shape(lines_by_gid):
+    shapes = pytest.importorskip("hydrosleigh.shapes")
+    square = shapes.Polygon(vertices=[(-0.5, -0.5), (1.0, -0.5), (1.0, 0.5), (-0.5, 0.5)])
+    body = hs.RigidSleigh(mass=2.0, inertia=0.4, center_of_mass=(0.2, 0.1), shape=square, density=0.0)
+    outline = body_outline(body)
+    assert outline.min(axis=0).tolist() == [-0.5, -0.5] and outline.max(axis=0).tolist() == [1.0, 0.5]
+    np.testing.assert_array_equal(outline[0], outline[-1])  # closed
+    disc = hs.RigidSleigh(mass=2.0, inertia=0.4, shape=shapes.Circle(radius=0.5, center=(0.3, 0.0)), density=0.0)
+    np.testing.assert_allclose(np.hypot(*(body_outline(disc) - [0.3, 0.0]).T), 0.5, rtol=1e-12)
+    assert body_outline(hs.RigidSleigh(mass=1.0, inertia=1.0)) is None
+    sleigh = hs.PlanarSleigh(body.total_inertia())
+    t = np.linspace(-3.0, 3.0, 40)
+    figure = path_figure(sleigh.trajectory(1.0, 0.0, t), sleigh.asymptotics(1.0, 0.0), body, outlines=3)
+    assert len([line for line in figure.axes[0].get_lines() if line.get_color() == BODY_COLOR]) == 3

@@ -44,23 +44,41 @@ def to_space(points, phi: float, x: float, y: float) -> np.ndarray:
 
 
 def body_outline(geometry, samples: int = 120) -> np.ndarray | None:
-    """Body coordinates of the outline of ``geometry`` (closed, shape (samples, 2)), or ``None``.
+    """Body coordinates of the outline of ``geometry`` (a closed curve, shape (n, 2)), or ``None``.
 
-    Elliptic sleighs only: the centre is ``geometry.center`` and the major axis lies at the angle
-    ``geometry.orientation`` (``-blade_angle``) from E1.
+    Elliptic sleighs: the centre is ``geometry.center`` and the major axis lies at the angle
+    ``geometry.orientation`` (``-blade_angle``) from E1. A :class:`~hydrosleigh.RigidSleigh` with a planar
+    ``shape`` (anything with a ``boundary()`` from :mod:`hydrosleigh.shapes`): its boundary curve.
+    Otherwise (no shape, or a 3D one) ``None``.
     """
-    if not isinstance(geometry, EllipticSleigh):
+    if isinstance(geometry, EllipticSleigh):
+        s = np.linspace(0.0, 2.0 * np.pi, samples)
+        major, minor = geometry.semi_axes
+        local = np.stack([major * np.cos(s), minor * np.sin(s)], axis=1)
+        return to_space(local, geometry.orientation, *geometry.center)
+    boundary = getattr(getattr(geometry, "shape", None), "boundary", None)
+    return _boundary_points(boundary(), samples) if callable(boundary) else None
+
+
+def _boundary_points(boundary, samples: int) -> np.ndarray | None:
+    """Points of a ``SmoothBoundary`` (``evaluate(t)``, t in [0, 2 pi]) or ``PiecewiseBoundary`` (segments)."""
+    if hasattr(boundary, "evaluate"):
+        z = boundary.evaluate(np.linspace(0.0, 2.0 * np.pi, samples))[0]
+    elif hasattr(boundary, "segments"):
+        per_segment = max(2, samples // len(boundary.segments))
+        z = np.concatenate([segment(np.linspace(0.0, 1.0, per_segment))[0] for segment in boundary.segments])
+        z = np.append(z, z[0])
+    else:
         return None
-    s = np.linspace(0.0, 2.0 * np.pi, samples)
-    major, minor = geometry.semi_axes
-    local = np.stack([major * np.cos(s), minor * np.sin(s)], axis=1)
-    return to_space(local, geometry.orientation, *geometry.center)
+    return np.stack([np.real(z), np.imag(z)], axis=1)
 
 
 def body_size(geometry) -> float:
-    """A length scale of the body (its semi-major axis, or the distance to the centre of mass, or 1)."""
-    if isinstance(geometry, EllipticSleigh):
-        return float(geometry.semi_axes[0] + np.hypot(*geometry.center))
+    """A length scale of the body: the farthest outline point from P, else the distance to the centre of
+    mass, else 1."""
+    outline = body_outline(geometry)
+    if outline is not None:
+        return float(np.max(np.hypot(outline[:, 0], outline[:, 1])))
     com = getattr(geometry, "center_of_mass", None)
     return float(np.hypot(*com)) if com is not None and np.hypot(*com) > 0 else 1.0
 
