@@ -1,0 +1,84 @@
+"""Time and error of the 2D boundary-integral added inertia against the number of nodes.
+
+Run: ``PYTHONPATH=src python benchmarks/bench_added_inertia.py``. Three tables:
+
+* the ellipse A/B = 2, off-centre and rotated, against the closed form (Lamb § 72);
+* the square of side 2, against the exact Schwarz-Christoffel m11 (rotational entry against the finest run);
+* a NACA 0012 foil, against its finest run (4096 nodes).
+
+Each row is the best of several runs of a full solve (discretise, assemble, LU, tensor). The SciPy baseline
+of the same run is one dense LU factorisation (``scipy.linalg.lu_factor``) of an N x N matrix, the floor
+of any dense Nyström solve; the ratio column is solve time / LU time.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+
+import numpy as np
+from scipy.linalg import lu_factor
+from scipy.special import beta
+
+from hydrosleigh.inertia.added import ellipse_added_inertia
+from hydrosleigh.inertia.added.boundary_integral import discretize, solve_added_inertia
+from hydrosleigh.inertia.transport import transport_planar
+from hydrosleigh.shapes import Ellipse, Naca4, Polygon
+
+
+def best_time(function, repeats: int) -> tuple[float, object]:
+    best, value = np.inf, None
+    for _ in range(repeats):
+        start = time.perf_counter()
+        value = function()
+        best = min(best, time.perf_counter() - start)
+    return best, value
+
+
+def lu_baseline(n: int, repeats: int) -> float:
+    matrix = np.eye(n) + np.random.default_rng(0).normal(size=(n, n)) / n
+    return best_time(lambda: lu_factor(matrix), repeats)[0]
+
+
+def solver(shape, reference_point=0.0):
+    boundary = shape.boundary()
+
+    def run(n):
+        tensor = solve_added_inertia(discretize(boundary, n), 1.0, reference_point)
+        return transport_planar(tensor, (reference_point.real, reference_point.imag))
+
+    return run
+
+
+def table(title: str, run, counts, reference, repeats: int = 5) -> None:
+    print(f"\n{title}")
+    print(f"{'nodes':>7s} {'time [ms]':>10s} {'LU [ms]':>9s} {'ratio':>6s} {'rel. error':>11s}")
+    for n in counts:
+        elapsed, tensor = best_time(lambda n=n: run(n), repeats if n <= 1024 else 1)
+        baseline = lu_baseline(n, repeats if n <= 1024 else 1)
+        error = np.max(np.abs(tensor - reference)) / np.max(np.abs(reference))
+        print(f"{n:7d} {1e3 * elapsed:10.2f} {1e3 * baseline:9.2f} {elapsed / baseline:6.1f} {error:11.2e}")
+
+
+def main() -> int:
+    ellipse = Ellipse((2.0, 1.0), (0.3, -0.5), 0.7)
+    table("Ellipse A = 2, B = 1, centre (0.3, -0.5), orientation 0.7 (error vs closed form)",
+          solver(ellipse, 0.3 - 0.5j), [16, 24, 32, 48, 64, 128, 256],
+          ellipse_added_inertia((2.0, 1.0), 1.0, (0.3, -0.5), 0.7))
+
+    square = Polygon([(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)])
+    c = 2.0 / (np.sqrt(2.0) / 2.0 * beta(0.75, 0.5))
+    m11 = 2.0 * np.pi * c**2 - 4.0
+    finest = solver(square)(4096)
+    reference = np.diag([finest[0, 0], m11, m11])
+    table("Square of side 2, graded mesh p = 8 (error vs Schwarz-Christoffel m11; m66 vs 4096 nodes)",
+          solver(square), [64, 128, 256, 512, 1024, 2048], reference)
+
+    foil = Naca4("0012")
+    table("NACA 0012, chord 1, graded mesh p = 8 (error vs 4096 nodes)", solver(foil),
+          [256, 512, 1024, 2048], solver(foil)(4096), repeats=3)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
