@@ -37,7 +37,7 @@ def test_self_contained(page):
     assert not re.search(r"(?:src|href)\s*=\s*[\"'](?!data:)", page)  # no external resources
     assert "http://" not in page and "https://" not in page
     assert "<script" not in page
-    assert page.count('src="data:image/png;base64,') == 3
+    assert page.count('src="data:image/png;base64,') == 4  # body diagram, phase portrait, path, time series
 
 
 def test_verification_residuals_are_small():
@@ -101,6 +101,6 @@ def test_renders_in_headless_chromium(tmp_path, page):
     dom = _chromium("--dump-dom", url, tmp_path=tmp_path).stdout
     asymptotics = SLEIGH.asymptotics(0.3, -1.0)
     assert fmt(asymptotics.radius) in dom and fmt(asymptotics.center_distance) in dom
-    assert dom.count("<img") == 3
+    assert dom.count("<img") == 4
     print(f"chromium: {time.perf_counter() - started:.1f} s")
     shutil.rmtree(tmp_path / "profile", ignore_errors=True)

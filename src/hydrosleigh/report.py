@@ -182,6 +182,15 @@ def _initial_section(initial, regime: str) -> str:
             f"<p>Regime of the explicit solution: {html.escape(regime)}.</p>")
 
 
+def _diagram_html(geometry) -> list[str]:
+    from .plots import sleigh_diagram
+    from .sleigh import EllipticSleigh
+
+    if not isinstance(geometry, EllipticSleigh):
+        return []
+    return [_figure_html(sleigh_diagram(geometry), "The elliptic sleigh in its body frame (cf. Fig. 1).")]
+
+
 def _motion_sections(sleigh, initial, times, geometry, asymptotics) -> list[str]:
     from .plots import path_figure, phase_portrait, timeseries_figure
     from .plots.phase import default_initial_states
@@ -195,6 +204,7 @@ def _motion_sections(sleigh, initial, times, geometry, asymptotics) -> list[str]
     return [
         _initial_section(initial, sol.regime),
         "<h2>Figures</h2>",
+        *_diagram_html(geometry),
         _figure_html(phase_portrait(sleigh, states), "Reduced phase portrait (cf. Fig. 2a of the paper); the "
                      "first trajectory passes through the initial data."),
         _figure_html(path_figure(exact, asymptotics, geometry), "Path of the contact point with the body at "

@@ -14,6 +14,9 @@ def test_gif_has_several_frames(motion, body, tmp_path):
     with Image.open(target) as image:
         assert image.format == "GIF"
         assert image.n_frames == 4
+        first = image.convert("RGB").tobytes()
+        image.seek(3)
+        assert image.convert("RGB").tobytes() != first  # the body moves
     assert [p.name for p in tmp_path.iterdir()] == ["sleigh.gif"]
 
 

@@ -20,6 +20,8 @@ def test_one_axes_and_trajectories_follow_the_explicit_solution(sleigh, lines_by
         np.testing.assert_allclose(energy, sleigh.energy(*state), rtol=1e-10)
     # two arrows per trajectory
     assert len(figure.axes[0].texts) == 2 * len(states)
+    (marks,) = lines_by_gid(figure, "initial-states")
+    np.testing.assert_array_equal(marks.get_xydata(), states)
 
 
 def test_equilibria_stable_half_filled_unstable_half_empty(sleigh, lines_by_gid):

@@ -79,8 +79,12 @@ def animate(trajectory, asymptotics=None, geometry=None, path="sleigh.gif", *, f
     target = Path(path)
     writer = _writer(target.suffix.lower(), fps)
     figure, artists, trail, blade = animation_figure(trajectory, asymptotics, geometry, size=size)
+    clock = figure.axes[0].text(0.02, 0.97, "", transform=figure.axes[0].transAxes, va="top", gid="clock")
+    figure.canvas.draw()
+    figure.set_layout_engine("none")  # the layout is fixed now: no constrained-layout pass per frame
     with atomic_path(target) as temporary, writer.saving(figure, str(temporary), dpi):
         for index in sample_indices(frames, trajectory.t.size):
+            clock.set_text(f"t = {trajectory.t[index]:.2f}")
             trail.set_data(trajectory.x[: index + 1], trajectory.y[: index + 1])
             update_body(artists, geometry, trajectory.phi[index], trajectory.x[index], trajectory.y[index],
                         blade_length=blade)

@@ -99,10 +99,11 @@ def phase_portrait(sleigh, initial_states=None, *, ax=None, equilibrium_markers:
         ax.plot(*curve, color=PATH_COLOR, linewidth=1.3, gid=f"phase-trajectory-{k}")
         for index in (len(curve[0]) // 3, 2 * len(curve[0]) // 3):
             _arrow(ax, *curve, index, PATH_COLOR)
+    ax.plot(*np.asarray(states, dtype=np.float64).reshape(-1, 2).T, linestyle="none", marker=".", color="black",
+            gid="initial-states", label="initial states (t = 0)")
     ax.set(xlim=(-extent, extent), ylim=(-extent, extent), xlabel=r"$\omega$", ylabel=r"$v_1$",
            title="Reduced phase portrait")
     ax.axhline(0.0, color="0.85", linewidth=0.5, zorder=0)
     ax.axvline(0.0, color="0.85", linewidth=0.5, zorder=0)
-    if sleigh.inertia.E > 0.0:
-        ax.legend(loc="upper right", fontsize=8)
+    ax.legend(loc="upper right", fontsize=8)
     return save_if_asked(figure, path)
