@@ -75,3 +75,9 @@ def test_failure_leaves_the_old_file(motion, tmp_path, monkeypatch):
         animate(trajectory, path=target, **SMALL)
     assert target.read_bytes() == b"old"
     assert [p.name for p in tmp_path.iterdir()] == ["a.gif"]
+
+
+def test_creates_missing_parent_directories(motion, tmp_path):
+    trajectory, _ = motion
+    target = animate(trajectory, path=tmp_path / "new" / "dir" / "a.gif", **SMALL)
+    assert target.is_file()

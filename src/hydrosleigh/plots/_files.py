@@ -23,9 +23,10 @@ def atomic_path(path):
 
     For writers that need a file name (the animation writers). The temporary name keeps the target's
     suffix, by which writers choose their format. On an exception it is removed and ``path`` is left
-    untouched. The directory of ``path`` must exist.
+    untouched. Missing parent directories are created (as :mod:`hydrosleigh._atomic` does).
     """
     target = Path(path)
+    target.parent.mkdir(parents=True, exist_ok=True)
     handle, temporary = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=target.suffix)
     os.close(handle)
     try:
