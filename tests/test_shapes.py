@@ -2,6 +2,7 @@
 
 import math
 import struct
+import time
 
 import numpy as np
 import pytest
@@ -35,9 +36,10 @@ def test_clockwise_polygon_is_normalised_to_counterclockwise():
 
 @pytest.mark.parametrize(("vertices", "message"), [
     ([(0.0, 0.0), (1.0, 0.0)], "at least 3 vertices"),
-    ([(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 0.0)], "repeats vertex 0 .*do not repeat the first"),
-    ([(0.0, 0.0), (1.0, 0.0), (1.0, 0.0), (0.0, 1.0)], "vertex 2 repeats vertex 1"),
+    ([(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 0.0)], "repeated vertex: 3 repeats 0 .*do not repeat the first"),
+    ([(0.0, 0.0), (1.0, 0.0), (1.0, 0.0), (0.0, 1.0)], "repeated vertex: 2 repeats 1"),
     ([(0.0, 0.0), (1.0, 1.0), (1.0, 0.0), (0.0, 1.0)], "self-intersecting"),  # a bow tie
+    ([(0.0, 0.0), (2.0, 0.0), (2.0, 2.0), (1.0, 0.0), (0.0, 2.0)], "self-intersecting"),  # touches itself
     ([(0.0, 0.0), (2.0, 0.0), (1.0, 0.0)], "self-intersecting|no area"),  # out and back: an open curve
     ([(0.0, 0.0), (1.0, 1.0), (2.0, 2.0)], "self-intersecting|no area"),  # collinear
     ([(0.0, 0.0), (1.0, float("nan")), (0.0, 1.0)], "finite"),
@@ -46,6 +48,13 @@ def test_clockwise_polygon_is_normalised_to_counterclockwise():
 def test_bad_polygons_are_rejected_with_a_clear_message(vertices, message):
     with pytest.raises(ShapeError, match=message):
         Polygon(vertices)
+
+
+def test_validating_a_long_point_list_is_fast():
+    t = np.linspace(0.0, 2.0 * np.pi, 5000, endpoint=False)
+    start = time.perf_counter()
+    Points(np.column_stack([np.cos(t), 0.1 * np.sin(t) + 0.05 * np.sin(7 * t)]))
+    assert time.perf_counter() - start < 3.0  # tolerance: measured 0.15 s (sweep-pruned crossing test)
 
 
 def test_bad_point_lists_are_rejected():

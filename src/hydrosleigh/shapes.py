@@ -27,6 +27,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 
 import numpy as np
+from scipy.spatial import cKDTree
 
 from ._validate import as_sequence
 from .errors import HydrosleighError, ScenarioError, ShapeError
@@ -105,35 +106,52 @@ def _signed_area(points: np.ndarray) -> float:
     return 0.5 * float(np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y))
 
 
+def _crossings(p, r, q, s, tol: float):
+    """Which segments ``q + u s`` touch ``p + t r`` (``0 <= t, u <= 1``), and which overlap collinearly.
+
+    All arguments are (m, 2) arrays of paired segments.
+    """
+    cross = lambda a, b: a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]  # noqa: E731
+    denom, qp = cross(r, s), q - p
+    cross_qp_r = cross(qp, r)
+    parallel = np.abs(denom) <= tol
+    safe = np.where(parallel, 1.0, denom)
+    t, u = cross(qp, s) / safe, cross_qp_r / safe
+    eps = 1e-12
+    touch = ~parallel & (t >= -eps) & (t <= 1.0 + eps) & (u >= -eps) & (u <= 1.0 + eps)
+    rr = np.einsum("ij,ij->i", r, r)
+    t0, t1 = np.einsum("ij,ij->i", qp, r) / rr, np.einsum("ij,ij->i", qp + s, r) / rr
+    overlap = parallel & (np.abs(cross_qp_r) <= tol) & (np.minimum(t0, t1) < 1.0 - eps) & (
+        np.maximum(t0, t1) > eps)
+    return touch, overlap
+
+
+def _candidate_pairs(start: np.ndarray, end: np.ndarray, scale: float) -> tuple[np.ndarray, np.ndarray]:
+    """Pairs of edges whose x-ranges meet (a sweep in the order of the smallest x), each pair once."""
+    xmin, xmax = np.minimum(start[:, 0], end[:, 0]), np.maximum(start[:, 0], end[:, 0])
+    order = np.argsort(xmin, kind="stable")
+    stops = np.searchsorted(xmin[order], xmax[order] + 1e-12 * scale, side="right")
+    counts = np.maximum(stops - np.arange(len(order)) - 1, 0)
+    first = np.repeat(np.arange(len(order)), counts)
+    offsets = np.arange(counts.sum()) - np.repeat(np.cumsum(counts) - counts, counts)
+    return order[first], order[first + 1 + offsets]
+
+
 def _first_crossing(points: np.ndarray) -> tuple[int, int] | None:
-    """The first pair of edges of the closed polyline ``points`` that cross or overlap, or ``None``."""
+    """A pair of edges of the closed polyline ``points`` that cross, touch or overlap, or ``None``.
+
+    Non-adjacent edges may not even touch; adjacent edges may only share their common vertex.
+    """
     n = len(points)
     start, end = points, np.roll(points, -1, axis=0)
     scale = float(np.max(np.abs(points))) or 1.0
-    tol = 1e-12 * scale * scale
-    for i in range(n):
-        p, r = start[i], end[i] - start[i]
-        q, s = start, end - start
-        denom = r[0] * s[:, 1] - r[1] * s[:, 0]
-        qp = q - p
-        cross_qp_r = qp[:, 0] * r[1] - qp[:, 1] * r[0]
-        t = np.divide(qp[:, 0] * s[:, 1] - qp[:, 1] * s[:, 0], denom, out=np.full(n, np.inf),
-                      where=np.abs(denom) > tol)
-        u = np.divide(cross_qp_r, denom, out=np.full(n, np.inf), where=np.abs(denom) > tol)
-        proper = (t > 0.0) & (t < 1.0) & (u > 0.0) & (u < 1.0)
-        collinear = (np.abs(denom) <= tol) & (np.abs(cross_qp_r) <= tol)
-        rr = float(r @ r)
-        t0 = (qp @ r) / rr
-        t1 = ((q + s - p) @ r) / rr
-        overlap = collinear & (np.minimum(t0, t1) < 1.0 - 1e-12) & (np.maximum(t0, t1) > 1e-12)
-        hits = np.flatnonzero(proper | overlap)
-        hits = hits[(hits != i)]
-        # adjacent edges share an endpoint: only an overlap (doubling back) counts for them
-        adjacent = (hits == (i + 1) % n) | (hits == (i - 1) % n)
-        hits = hits[~adjacent | overlap[hits]]
-        if hits.size:
-            return i, int(hits[0])
-    return None
+    i, j = _candidate_pairs(start, end, scale)
+    touch, overlap = _crossings(start[i], end[i] - start[i], start[j], end[j] - start[j], 1e-12 * scale**2)
+    adjacent = (j == (i + 1) % n) | (j == (i - 1) % n)
+    hits = np.flatnonzero((touch & ~adjacent) | overlap)
+    if hits.size == 0:
+        return None
+    return tuple(sorted((int(i[hits[0]]), int(j[hits[0]]))))
 
 
 def _simple_polyline(points: np.ndarray, parameter: str, *, what: str = "vertex") -> np.ndarray:
@@ -142,14 +160,12 @@ def _simple_polyline(points: np.ndarray, parameter: str, *, what: str = "vertex"
         plural = "vertices" if what == "vertex" else f"{what}s"
         raise _shape_error(parameter, f"needs at least 3 {plural}, got {points.shape[0]}")
     scale = float(np.max(np.abs(points))) or 1.0
-    distance = np.linalg.norm(points[:, None, :] - points[None, :, :], axis=-1)
-    np.fill_diagonal(distance, np.inf)
-    i, j = np.unravel_index(np.argmin(distance), distance.shape)
-    if distance[i, j] <= 1e-12 * scale:
-        first, second = sorted((int(i), int(j)))
+    repeats = cKDTree(points).query_pairs(1e-12 * scale, output_type="ndarray")
+    if len(repeats):
+        first, second = sorted(int(k) for k in repeats[np.argmin(repeats.max(axis=1))])
         hint = " (do not repeat the first point at the end: the curve is closed automatically)" if (
             first == 0 and second == len(points) - 1) else ""
-        raise _shape_error(parameter, f"{what} {second} repeats {what} {first}{hint}")
+        raise _shape_error(parameter, f"has a repeated {what}: {second} repeats {first}{hint}")
     crossing = _first_crossing(points)
     if crossing is not None:
         raise _shape_error(parameter, f"is self-intersecting: edges {crossing[0]} and {crossing[1]} cross")
@@ -551,7 +567,7 @@ class Points:
 
     The points (body coordinates, in order around the curve, the first not repeated at the end) are
     interpolated by :class:`scipy.interpolate.CubicSpline` with periodic ends, so the curve is C2 and the
-    solver converges algebraically (about ``N^-4``). For an outline with corners use :class:`Polygon`.
+    solver converges algebraically (measured about ``N^-3`` for a 40-point spline of an ellipse). For an outline with corners use :class:`Polygon`.
     Clockwise order is accepted and reversed; repeated points and self-intersections are rejected.
     """
 
