@@ -568,7 +568,8 @@ class Points:
     The points (body coordinates, in order around the curve, the first not repeated at the end) are
     interpolated by :class:`scipy.interpolate.CubicSpline` with periodic ends, so the curve is C2 and the
     solver converges algebraically (measured about ``N^-3`` for a 40-point spline of an ellipse). For an
-    outline with corners use :class:`Polygon`. Clockwise order is accepted and reversed; repeated points and self-intersections are rejected.
+    outline with corners use :class:`Polygon`. Clockwise order is accepted and reversed; repeated points
+    and self-intersections are rejected.
     """
 
     points: tuple
