@@ -15,7 +15,7 @@ import sys
 from ..errors import HydrosleighError, OptionalDependencyError
 
 # Subcommand modules, in the order of `hydrosleigh --help`.
-COMMANDS = ("simulate", "asymptotics", "figures", "animate", "report", "added-inertia")
+COMMANDS = ("simulate", "asymptotics", "figures", "animate", "report", "added-inertia", "sweep")
 
 
 class _Parser(argparse.ArgumentParser):
