@@ -9,10 +9,15 @@ Run: ``PYTHONPATH=src python benchmarks/bench_added_inertia.py``. Three tables:
 Each row is the best of several runs of a full solve (discretise, assemble, LU, tensor). The SciPy baseline
 of the same run is one dense LU factorisation (``scipy.linalg.lu_factor``) of an N x N matrix, the floor
 of any dense Nyström solve; the ratio column is solve time / LU time.
+
+On a shared 2-core machine OpenBLAS's threads can slow the small solves tenfold when other processes are
+busy; ``OPENBLAS_NUM_THREADS=1`` gives stable figures (the header prints the setting).
 """
 
 from __future__ import annotations
 
+import os
+import platform
 import sys
 import time
 
@@ -20,7 +25,7 @@ import numpy as np
 from scipy.linalg import lu_factor
 from scipy.special import beta
 
-from hydrosleigh.inertia.added import ellipse_added_inertia
+from hydrosleigh.inertia.added import added_inertia, ellipse_added_inertia
 from hydrosleigh.inertia.added.boundary_integral import discretize, solve_added_inertia
 from hydrosleigh.inertia.transport import transport_planar
 from hydrosleigh.shapes import Ellipse, Naca4, Polygon
@@ -61,7 +66,13 @@ def table(title: str, run, counts, reference, repeats: int = 5) -> None:
 
 
 def main() -> int:
+    print(f"python {platform.python_version()}, numpy {np.__version__}, {os.cpu_count()} CPUs, "
+          f"OPENBLAS_NUM_THREADS={os.environ.get('OPENBLAS_NUM_THREADS', 'unset')}")
     ellipse = Ellipse((2.0, 1.0), (0.3, -0.5), 0.7)
+    elapsed, result = best_time(lambda: added_inertia(ellipse, method="boundary-integral"), 20)
+    error = np.max(np.abs(result.matrix - ellipse_added_inertia((2.0, 1.0), 1.0, (0.3, -0.5), 0.7)))
+    print(f"added_inertia(ellipse, method='boundary-integral') end to end (adaptive, {result.nodes} nodes): "
+          f"{1e3 * elapsed:.2f} ms, relative error {error / np.max(np.abs(result.matrix)):.1e}")
     table("Ellipse A = 2, B = 1, centre (0.3, -0.5), orientation 0.7 (error vs closed form)",
           solver(ellipse, 0.3 - 0.5j), [16, 24, 32, 48, 64, 128, 256],
           ellipse_added_inertia((2.0, 1.0), 1.0, (0.3, -0.5), 0.7))
