@@ -87,18 +87,16 @@ def run(args) -> int:
     atomic_write_text(out / "summary.json", dumps(summary(scenario, trajectory, asymptotics)))
     written = ["trajectory.csv", "summary.json"]
     if not args.no_plot:
-        written += write_picture(trajectory, asymptotics, out)
+        written += write_picture(trajectory, asymptotics, scenario.geometry, out)
     print(describe(scenario, trajectory, asymptotics))
     print(f"  wrote {', '.join(str(out / name) for name in written)}")
     return 0
 
 
-def write_picture(trajectory, asymptotics, out: Path) -> list[str]:
-    try:
-        from ..plots import save_trajectory_png
-    except ImportError:
-        return []
-    save_trajectory_png(trajectory, asymptotics, out / "trajectory.png")
+def write_picture(trajectory, asymptotics, geometry, out: Path) -> list[str]:
+    from ..plots import save_trajectory_png  # matplotlib is imported only when a picture is asked for
+
+    save_trajectory_png(trajectory, asymptotics, out / "trajectory.png", geometry=geometry)
     return ["trajectory.png"]
 
 
