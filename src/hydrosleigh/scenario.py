@@ -20,6 +20,7 @@ import numpy as np
 
 from .eps import EPSSystem
 from .errors import ConstraintError, HydrosleighError, ScenarioError
+from .inertia import spatial_rigid_inertia
 from .sleigh import EllipticSleigh, PlanarInertia, PlanarSleigh, RigidSleigh
 from .sleigh.explicit import TRANSITION
 
@@ -115,7 +116,8 @@ def load_scenario(path: str | Path | None = None) -> Scenario:
             text = path.read_text(encoding="utf-8")
         except (OSError, UnicodeDecodeError) as exc:
             raise ScenarioError(f"cannot be read: {exc}", source=source) from exc
-    return scenario_from_mapping(parse_toml(text, source), source)
+    return scenario_from_mapping(parse_toml(text, source), source,
+                                 base_dir=None if path is None else Path(path).parent)
 
 
 def parse_toml(text: str, source: str) -> dict:
@@ -125,9 +127,10 @@ def parse_toml(text: str, source: str) -> dict:
         raise ScenarioError(f"malformed TOML: {exc}", source=source) from exc
 
 
-def scenario_from_mapping(data: dict, source: str = "<scenario>") -> Scenario:
-    """Build a :class:`Scenario` from a parsed TOML mapping, validating every key."""
-    reader = _Reader(source)
+def scenario_from_mapping(data: dict, source: str = "<scenario>", base_dir=None) -> Scenario | SystemScenario:
+    """Build a :class:`Scenario` (or a :class:`SystemScenario` for ``[system]``) from a parsed TOML
+    mapping, validating every key; ``base_dir`` resolves relative mesh paths."""
+    reader = _Reader(source, base_dir)
     if "system" in data:
         return reader.system_scenario(data)
     reader.check_tables(data)
@@ -142,8 +145,9 @@ def scenario_from_mapping(data: dict, source: str = "<scenario>") -> Scenario:
 class _Reader:
     """Validation helpers that know the source file, so every error names file and field."""
 
-    def __init__(self, source: str):
+    def __init__(self, source: str, base_dir=None):
         self.source = source
+        self.base_dir = base_dir
 
     def error(self, field_name: str, message: str) -> ScenarioError:
         return ScenarioError(message, source=self.source, field=field_name)
@@ -253,7 +257,12 @@ class _Reader:
             raise self.error("shape.kind", "missing (e.g. kind = \"ellipse\")")
         if kind == "ellipse":
             return self.ellipse(shape, mass, inertia, com, density)
-        return RigidSleigh(mass, inertia, com, shape=self.other_shape(shape), density=density)
+        from .shapes import PLANAR_SHAPES
+
+        planar = self.other_shape(shape)
+        if not isinstance(planar, PLANAR_SHAPES):
+            raise self.error("shape.kind", f"a planar sleigh needs a 2D shape, got {kind!r} (3D: a [system] scenario)")
+        return RigidSleigh(mass, inertia, com, shape=planar, density=density)
 
     def ellipse(self, shape, mass, inertia, com, density):
         for key in shape:
@@ -277,7 +286,7 @@ class _Reader:
         except ImportError as exc:
             raise self.error("shape.kind", f"unsupported shape kind {shape['kind']!r}") from exc
         try:
-            return shape_from_mapping(shape)
+            return shape_from_mapping(shape, base_dir=self.base_dir)
         except ScenarioError as exc:
             raise ScenarioError(str(exc), source=self.source) from exc
         except HydrosleighError as exc:
@@ -318,7 +327,7 @@ class _Reader:
 
 
     def system_scenario(self, data: dict) -> SystemScenario:
-        allowed = {"system", "initial", "time", "integration"}
+        allowed = {"system", "initial", "time", "integration", "body", "shape", "fluid"}
         for name in data:
             if name not in allowed:
                 raise self.error(name, f"not allowed in a [system] scenario (allowed: {', '.join(sorted(allowed))})")
@@ -328,22 +337,12 @@ class _Reader:
         if algebra not in ("se2", "se3"):
             raise self.error("system.algebra", f"must be \"se2\" or \"se3\", got {algebra!r}")
         dim = 3 if algebra == "se2" else 6
-        inertia = self.matrix(table, "system", "inertia", dim)
+        inertia = self.system_inertia(data, algebra)
         raw = table.get("constraints", [])
         if not isinstance(raw, list):
             raise self.error("system.constraints", "must be an array of covectors")
         constraints = [self.vector(nu, f"system.constraints[{i}]", dim) for i, nu in enumerate(raw)]
-        initial = data.get("initial")
-        if initial is None:
-            raise self.error("initial", "missing: a [system] scenario needs initial.velocity")
-        for key in initial:
-            if key not in ("velocity", "position"):
-                raise self.error(f"initial.{key}", "unknown key for a [system] scenario (allowed: position, velocity)")
-        if "velocity" not in initial:
-            raise self.error("initial.velocity", "missing")
-        velocity = self.vector(initial["velocity"], "initial.velocity", dim)
-        position_size = 2 if dim == 3 else 3
-        position = self.vector(initial.get("position", [0.0] * position_size), "initial.position", position_size)
+        velocity, position = self.system_initial(data.get("initial"), dim)
         if "time" not in data:
             raise self.error("time", "missing: a [system] scenario needs [time]")
         times = self.times(data["time"], None, None)
@@ -358,6 +357,52 @@ class _Reader:
             raise self.error("system.inertia", str(exc)) from exc
         return SystemScenario(self.source, system, velocity, position, times, options, data)
 
+    def system_inertia(self, data: dict, algebra: str) -> np.ndarray:
+        """``system.inertia`` (a matrix), or a rigid ``[body]`` plus the added inertia of ``[shape]``."""
+        dim = 3 if algebra == "se2" else 6
+        geometric = [name for name in ("body", "shape", "fluid") if name in data]
+        if "inertia" in data["system"]:
+            if geometric:
+                raise self.error("system.inertia", f"give either system.inertia or [{geometric[0]}], not both")
+            return self.matrix(data["system"], "system", "inertia", dim)
+        if "body" not in data:
+            raise self.error("system.inertia", "missing: give the total tensor or a [body] (with [shape], [fluid])")
+        if algebra == "se2":
+            return self.geometry(data).total_inertia().matrix
+        body = data["body"]
+        mass = self.number(body, "body", "mass", positive=True)
+        inertia = self.matrix(body, "body", "inertia", 3)
+        com = self.vector(body.get("center_of_mass", [0.0, 0.0, 0.0]), "body.center_of_mass", 3)
+        total = spatial_rigid_inertia(mass, inertia, com)
+        if "shape" in data:
+            density = self.number(data.get("fluid", {}), "fluid", "density", default=1.0, nonnegative=True)
+            total = total + density * self.spatial_added_inertia(data["shape"])
+        return total
+
+    def spatial_added_inertia(self, table: dict) -> np.ndarray:
+        from .inertia.added import added_inertia
+        from .shapes import SPATIAL_SHAPES
+
+        shape = self.other_shape(table)
+        if not isinstance(shape, SPATIAL_SHAPES):
+            raise self.error("shape.kind", f"a se3 system needs a 3D shape (ellipsoid or mesh), got {table['kind']!r}")
+        try:
+            return added_inertia(shape, density=1.0).matrix
+        except HydrosleighError as exc:
+            raise self.error("shape", str(exc)) from exc
+
+    def system_initial(self, table: dict | None, dim: int) -> tuple[np.ndarray, np.ndarray]:
+        if table is None:
+            raise self.error("initial", "missing: a [system] scenario needs initial.velocity")
+        for key in table:
+            if key not in ("velocity", "position"):
+                raise self.error(f"initial.{key}", "unknown key for a [system] scenario (allowed: position, velocity)")
+        if "velocity" not in table:
+            raise self.error("initial.velocity", "missing")
+        velocity = self.vector(table["velocity"], "initial.velocity", dim)
+        position_size = 2 if dim == 3 else 3
+        position = self.vector(table.get("position", [0.0] * position_size), "initial.position", position_size)
+        return velocity, position
 
     def integration(self, table: dict) -> dict:
         options = {}

@@ -10,6 +10,7 @@ from .._validate import finite_float, finite_vector
 from ..errors import HydrosleighError, ShapeError
 from ..inertia.added.ellipse import ellipse_added_inertia
 from ..inertia.rigid import planar_rigid_inertia
+from ..shapes import PLANAR_SHAPES
 from .planar_inertia import PlanarInertia
 
 
@@ -44,6 +45,8 @@ class RigidSleigh:
         com = finite_vector(self.center_of_mass, "center_of_mass", 2)
         object.__setattr__(self, "center_of_mass", (float(com[0]), float(com[1])))
         object.__setattr__(self, "density", finite_float(self.density, "density", nonnegative=True))
+        if self.shape is not None and not isinstance(self.shape, PLANAR_SHAPES):
+            raise ShapeError(f"shape: a planar sleigh needs a 2D shape, got {type(self.shape).__name__}")
 
     def body_inertia(self) -> np.ndarray:
         """The body's tensor about P (eq. E:Inertia_Matrices_2D of the reference paper)."""
