@@ -9,6 +9,8 @@ import time
 
 import numpy as np
 import pytest
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
 from scipy.special import beta
 
 from hydrosleigh.inertia.added import added_inertia, ellipse_added_inertia
@@ -19,7 +21,7 @@ from hydrosleigh.inertia.added.boundary_integral import (
     solve_added_inertia,
 )
 from hydrosleigh.inertia.transport import transport_planar
-from hydrosleigh.shapes import Circle, Ellipse, FourierCurve, Naca4, Points, Polygon, Superellipse
+from hydrosleigh.shapes import Circle, Ellipse, FourierCurve, Naca4, Points, Polygon, Superellipse, lamina_inertia
 
 SQUARE = Polygon([(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)])
 
@@ -259,3 +261,29 @@ def test_unconverged_refinement_warns():
     with pytest.warns(RuntimeWarning, match="max_nodes"):
         result = boundary_integral_added_inertia(Ellipse((1.0, 0.02)).boundary(), max_nodes=128)
     assert not result.converged
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.floats(0.3, 3.0), st.floats(0.3, 3.0), st.floats(-2.0, 2.0), st.floats(-2.0, 2.0),
+       st.floats(-np.pi, np.pi), st.floats(0.1, 10.0))
+def test_random_ellipses_match_the_closed_form(a, b, x, y, orientation, density):
+    numeric = added_inertia(Ellipse((a, b), (x, y), orientation), density, method="boundary-integral").matrix
+    closed = ellipse_added_inertia((a, b), density, (x, y), orientation)
+    assert relative_error(numeric, closed) < 1e-10  # tolerance: the solver's 1e-12 target, with margin
+
+
+@settings(max_examples=10, deadline=None)
+@given(st.lists(st.floats(0.0, 2.0 * np.pi), min_size=3, max_size=7, unique=True), st.floats(-1.0, 1.0))
+def test_random_inscribed_polygons_obey_kelvins_minimum_energy_bound(angles, shift):
+    angles = np.sort(np.array(angles))
+    gaps = np.diff(np.concatenate([angles, [angles[0] + 2.0 * np.pi]]))
+    assume(np.min(gaps) > 0.3)  # well-separated vertices
+    vertices = np.column_stack([np.cos(angles), np.sin(angles)]) + shift
+    ccw = added_inertia(Polygon(vertices), nodes=256)
+    cw = added_inertia(Polygon(vertices[::-1]), nodes=256)
+    assert np.all(np.linalg.eigvalsh(ccw.matrix) > 0.0)
+    assert relative_error(cw.matrix, ccw.matrix) < 1e-12  # tolerance: the same polygon after normalisation
+    # Kelvin's minimum-energy theorem (Lamb § 45): the virtual mass m_dd + rho A grows with the body, so a
+    # polygon inscribed in the unit circle stays below the circle's 2 rho pi in every direction
+    translational = ccw.about((shift, shift))[1:, 1:] + lamina_inertia(Polygon(vertices)).area * np.eye(2)
+    assert np.all(np.linalg.eigvalsh(translational) < 2.0 * np.pi)
