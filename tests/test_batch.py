@@ -200,3 +200,25 @@ def test_bad_initial_data():
         batch.trajectories(I, 1.0, 1.0, [1.0, 0.0])
     with pytest.raises(HydrosleighError, match="both omega0 and v10"):
         batch.asymptotics(I, omega0=[1.0, 1.0, 1.0])
+
+
+def test_numba_kernel_equals_numpy_path():
+    pytest.importorskip("numba", reason="numba (the [fast] extra) is not installed")
+    rng = np.random.default_rng(11)
+    rows = [_matrix(c) for c in CASES] * 40
+    inertias = np.array(rows) * rng.uniform(0.8, 1.2, (len(rows), 1, 1))
+    inertias = 0.5 * (inertias + inertias.transpose(0, 2, 1))
+    fast = batch.asymptotics(inertias, engine="numba")
+    slow = batch.asymptotics(inertias, engine="numpy")
+    for name in batch.ASYMPTOTIC_FIELDS:
+        np.testing.assert_allclose(np.asarray(fast[name], float), np.asarray(slow[name], float), rtol=1e-14,
+                                   atol=0, equal_nan=True, err_msg=name)
+    bad = inertias.copy()
+    bad[37] = np.diag([1.0, 1.0, -1.0])
+    with pytest.raises(InertiaError, match=r"inertias\[37\].*positive"):
+        batch.asymptotics(bad, engine="numba")
+
+
+def test_unknown_engine():
+    with pytest.raises(HydrosleighError, match="engine"):
+        batch.asymptotics(np.eye(3)[None], engine="cuda")

@@ -23,9 +23,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._validate import time_grid
-from .errors import HydrosleighError, InertiaError
+from .errors import HydrosleighError, InertiaError, OptionalDependencyError
 from .sleigh.explicit import ON_LINE_TOLERANCE
-from .sleigh.special import cosh_minus_cos_over_sinh, sech
+from .sleigh.special import sech
 from .sleigh.trajectory import T_CUT, panel_widths, transition_configuration_arrays, uniform_positions
 
 # regime codes of BatchTrajectories.regime, in the order of REGIMES
@@ -35,54 +35,76 @@ TRANSITION, EQUILIBRIUM, ALL_EQUILIBRIA, REST = range(4)
 ROTATION_CODES = {1: "counterclockwise", -1: "clockwise", 0: None}
 _SPD_RTOL = 1e-10  # as hydrosleigh._validate.symmetric_positive_definite
 _CHUNK_ELEMENTS = 1 << 17  # (cases x samples) per kernel call: bounded memory, cache-friendly
+_BLOCK = 16384  # rows per block of the asymptotic data: temporaries stay in cache
 
 
 # -- input validation -----------------------------------------------------------------------------------
-def inertia_components(inertias) -> dict[str, np.ndarray]:
-    """Validate ``(n, 3, 3)`` tensors and read ``J, L1, L2, M, N, Z`` (each ``(n,)``) off them.
+def _inertia_array(inertias) -> np.ndarray:
+    try:
+        m = np.asarray(inertias, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise InertiaError("inertias must be an (n, 3, 3) array of numbers") from exc
+    if m.ndim != 3 or m.shape[1:] != (3, 3) or m.shape[0] == 0:
+        raise InertiaError(f"inertias must have shape (n, 3, 3) with n >= 1, got {m.shape}")
+    return np.ascontiguousarray(m).reshape(-1, 9)
 
-    Each row must be finite, symmetric to ``1e-10`` of its largest entry and positive definite with
-    ``lambda_min > 1e-10 lambda_max`` (the test of :meth:`PlanarInertia.from_matrix`). A fast Sylvester
-    test clears the well-conditioned rows; eigenvalues are computed only for the doubtful ones.
+
+def _blocks(n: int):
+    for start in range(0, n, _BLOCK):
+        yield slice(start, min(start + _BLOCK, n))
+
+
+def _check_block(f: np.ndarray, start: int) -> None:
+    """Validate rows ``f`` ``(b, 9)`` (flattened tensors, global index ``start + row``).
+
+    Finite; symmetric to ``1e-10`` of the largest entry; positive definite with
+    ``lambda_min > 1e-10 lambda_max`` as :meth:`PlanarInertia.from_matrix` requires. The Sylvester test
+    (``J > 0``, ``D > 0``, ``det = N D - E > 0``, using ``lambda_min / lambda_max >= det / trace^3``)
+    clears the well-conditioned rows; eigenvalues are computed only for the doubtful ones.
+    """
+    if not np.isfinite(f).all():
+        _reject(~np.isfinite(f).all(axis=1), start, "inertias[{}] must be finite")
+    asymmetry = np.maximum(np.maximum(np.abs(f[:, 1] - f[:, 3]), np.abs(f[:, 2] - f[:, 6])), np.abs(f[:, 5] - f[:, 7]))
+    if asymmetry.any():
+        scale = np.abs(f).max(axis=1)
+        _reject(asymmetry > _SPD_RTOL * np.maximum(scale, np.finfo(float).tiny), start, "inertias[{}] is not symmetric")
+    J, M, N = f[:, 0], f[:, 4], f[:, 8]
+    L2, L1, Z = -0.5 * (f[:, 1] + f[:, 3]), 0.5 * (f[:, 2] + f[:, 6]), 0.5 * (f[:, 5] + f[:, 7])
+    D = M * J - L2**2
+    det = N * D - (J * Z**2 + 2.0 * L1 * L2 * Z + M * L1**2)
+    trace = J + M + N
+    clear = (J > 0.0) & (D > 0.0) & (det > 1e3 * _SPD_RTOL * trace**3)
+    if clear.all():
+        return
+    doubtful = np.flatnonzero(~clear)
+    m = f[doubtful].reshape(-1, 3, 3)
+    eig = np.linalg.eigvalsh(0.5 * (m + m.transpose(0, 2, 1)))
+    bad = (eig[:, 0] <= _SPD_RTOL * np.maximum(eig[:, -1], 0.0)) | (eig[:, 0] <= 0.0)
+    if np.any(bad):
+        k = int(np.argmax(bad))
+        raise InertiaError(f"inertias[{start + int(doubtful[k])}] is not positive definite "
+                           f"(smallest eigenvalue {eig[k, 0]:.6g})")
+
+
+def inertia_components(inertias) -> dict[str, np.ndarray]:
+    """Validate ``(n, 3, 3)`` tensors (see :func:`_check_block`) and read ``J, L1, L2, M, N, Z`` (each
+    ``(n,)``) off their symmetrised rows.
 
     Raises
     ------
     InertiaError
         Naming the first offending index.
     """
-    try:
-        m = np.array(inertias, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise InertiaError("inertias must be an (n, 3, 3) array of numbers") from exc
-    if m.ndim != 3 or m.shape[1:] != (3, 3) or m.shape[0] == 0:
-        raise InertiaError(f"inertias must have shape (n, 3, 3) with n >= 1, got {m.shape}")
-    finite = np.isfinite(m).all(axis=(1, 2))
-    _reject(~finite, "inertias[{}] must be finite")
-    scale = np.abs(m).max(axis=(1, 2))
-    asymmetry = np.abs(m - m.transpose(0, 2, 1)).max(axis=(1, 2))
-    _reject(asymmetry > _SPD_RTOL * np.maximum(scale, np.finfo(float).tiny), "inertias[{}] is not symmetric")
-    m = 0.5 * (m + m.transpose(0, 2, 1))
-    J, M, N = m[:, 0, 0], m[:, 1, 1], m[:, 2, 2]
-    L2, L1, Z = -m[:, 0, 1], m[:, 0, 2], m[:, 1, 2]
-    D = M * J - L2 * L2
-    det = D * N - J * Z * Z - M * L1 * L1 - 2.0 * L1 * L2 * Z
-    trace = J + M + N
-    # lambda_min / lambda_max >= det / trace^3 when J > 0, D > 0, det > 0
-    clear = (J > 0.0) & (D > 0.0) & (det > 0.0) & (det > 1e3 * _SPD_RTOL * trace**3)
-    doubtful = np.flatnonzero(~clear)
-    if doubtful.size:
-        eig = np.linalg.eigvalsh(m[doubtful])
-        bad = (eig[:, 0] <= _SPD_RTOL * np.maximum(eig[:, -1], 0.0)) | (eig[:, 0] <= 0.0)
-        if np.any(bad):
-            i = int(doubtful[np.argmax(bad)])
-            raise InertiaError(f"inertias[{i}] is not positive definite (smallest eigenvalue "
-                               f"{eig[np.argmax(bad), 0]:.6g})")
-    return {"J": J, "L1": L1, "L2": L2, "M": M, "N": N, "Z": Z}
+    f = _inertia_array(inertias)
+    for block in _blocks(f.shape[0]):
+        _check_block(f[block], block.start)
+    return {"J": f[:, 0].copy(), "L1": 0.5 * (f[:, 2] + f[:, 6]), "L2": -0.5 * (f[:, 1] + f[:, 3]),
+            "M": f[:, 4].copy(), "N": f[:, 8].copy(), "Z": 0.5 * (f[:, 5] + f[:, 7])}
 
 
-def _reject(bad: np.ndarray, message: str) -> None:
+def _reject(bad: np.ndarray, start: int, message: str) -> None:
     if np.any(bad):
-        raise InertiaError(message.format(int(np.argmax(bad))))
+        raise InertiaError(message.format(start + int(np.argmax(bad))))
 
 
 def _per_case(value, n: int, name: str) -> np.ndarray:
@@ -249,7 +271,8 @@ INITIAL_FIELDS = ("energy", "A", "sigma", "time_shift", "regime", "past_center_x
                   "limit_center_x", "limit_center_y")
 
 
-def asymptotics(inertias, omega0=None, v10=None, phi0=0.0, x0=0.0, y0=0.0) -> dict[str, np.ndarray]:
+def asymptotics(inertias, omega0=None, v10=None, phi0=0.0, x0=0.0, y0=0.0, *,
+                engine: str = "auto") -> dict[str, np.ndarray]:
     """Asymptotic data of ``n`` sleighs: a dict of ``(n,)`` arrays, one per field of
     :class:`hydrosleigh.sleigh.Asymptotics` (the JSON contract of DESIGN.md).
 
@@ -263,15 +286,29 @@ def asymptotics(inertias, omega0=None, v10=None, phi0=0.0, x0=0.0, y0=0.0) -> di
     With ``omega0`` and ``v10`` also :data:`INITIAL_FIELDS`: ``energy, A, sigma, time_shift``, the
     ``regime`` code (:data:`REGIMES`), the signed turning angle ``sigma c1 pi``, and the centres of the
     past and future limit circles in the plane (``Z != 0`` and transition only).
+
+    ``engine``: ``"numpy"`` (cache-sized blocks), ``"numba"`` (the compiled kernel of the optional extra
+    ``[fast]``, same formulas in the same order) or ``"auto"`` (numba when installed and
+    ``n >= NUMBA_THRESHOLD``).
     """
-    c = inertia_components(inertias)
-    k = _constants(c)
-    out = _initial_free(c, k)
+    f = _inertia_array(inertias)
+    n = f.shape[0]
+    out = {name: np.empty(n, dtype=_DTYPES.get(name, np.float64)) for name in ASYMPTOTIC_FIELDS}
+    kernel = _compiled_kernel(engine, n)
+    if kernel is not None:
+        status = kernel.fill(f, out, _SPD_RTOL)
+        if status.any():  # the NumPy checks name the offending row, or clear the doubtful ones
+            for block in _blocks(n):
+                _check_block(f[block], block.start)
+    else:
+        for block in _blocks(n):
+            _check_block(f[block], block.start)
+            _asymptotic_block(f[block], {name: value[block] for name, value in out.items()})
+    c = k = out
     if (omega0 is None) != (v10 is None):
         raise HydrosleighError("asymptotics: give both omega0 and v10, or neither")
     if omega0 is None:
         return out
-    n = c["J"].shape[0]
     omega0, v10 = _per_case(omega0, n, "omega0"), _per_case(v10, n, "v10")
     phi0, x0, y0 = (_per_case(v, n, name) for v, name in ((phi0, "phi0"), (x0, "x0"), (y0, "y0")))
     s = _solution(c, k, omega0, v10)
@@ -284,36 +321,73 @@ def asymptotics(inertias, omega0=None, v10=None, phi0=0.0, x0=0.0, y0=0.0) -> di
     return out
 
 
-def _initial_free(c: dict, k: dict) -> dict[str, np.ndarray]:
-    """The fields of :func:`hydrosleigh.sleigh.asymptotics.asymptotic_data`, vectorised."""
-    L1, Z, D, E = c["L1"], c["Z"], k["D"], k["E"]
-    curved = Z != 0.0
-    safe_Z = np.where(curved, Z, 1.0)
-    nan = np.full(Z.shape, np.nan)
-    alpha, c1 = k["alpha"], k["c1"]
-    with np.errstate(divide="ignore", invalid="ignore"):
-        ratio = cosh_minus_cos_over_sinh(np.pi * alpha, np.pi * c1)
-        d_squared = 2.0 * np.pi * D / safe_Z**2 * (alpha * ratio) / (c1**2 + alpha**2)
-    turning = np.where(~curved & (L1 != 0.0), np.abs(c1) * np.pi, np.nan)
-    return {
-        **c,
-        "D": D,
-        "E": E,
-        "alpha": alpha,
-        "beta": k["beta"],
-        "c1": c1,
-        "c2": k["c2"],
-        "radius": np.where(curved, np.abs(L1 / safe_Z), np.nan),
-        "center_point_x": np.where(curved, 0.0, np.nan),
-        "center_point_y": np.where(curved, -L1 / safe_Z, np.nan),
-        "center_distance": np.where(curved, np.sqrt(d_squared), nan),
-        "turning_angle": turning,
-        "loops": np.floor(turning / (2.0 * np.pi)),
-        "limit_rotation": -np.sign(Z).astype(np.int8),  # lim omega = A alpha, alpha = -D Z / E
-        "past_rotation": np.sign(Z).astype(np.int8),
-        "stability_rate": np.where(E != 0.0, E / D, np.nan),
-        "has_invariant_measure": (L1 == 0.0) & (Z == 0.0),
-    }
+NUMBA_THRESHOLD = 20_000
+
+
+def _compiled_kernel(engine: str, n: int):
+    """The numba module for ``engine``, or ``None`` for the NumPy path."""
+    if engine not in ("auto", "numpy", "numba"):
+        raise HydrosleighError(f"engine must be 'auto', 'numpy' or 'numba', got {engine!r}")
+    if engine == "numpy" or (engine == "auto" and n < NUMBA_THRESHOLD):
+        return None
+    try:
+        from . import _batch_numba
+    except ImportError as exc:
+        if engine == "numba":
+            raise OptionalDependencyError("engine='numba' needs numba: pip install \"hydrosleigh[fast]\"") from exc
+        return None
+    return _batch_numba
+
+
+_DTYPES = {"limit_rotation": np.int8, "past_rotation": np.int8, "has_invariant_measure": np.bool_}
+
+
+def _asymptotic_block(f: np.ndarray, out: dict) -> None:
+    """The fields of :func:`hydrosleigh.sleigh.asymptotics.asymptotic_data` for validated rows ``f``
+    ``(b, 9)``, written into the ``(b,)`` arrays of ``out``.
+
+    ``center_distance`` is Theorem 4.2 (eq. E:distance_sqd) with
+    ``(cosh x - cos y) / sinh x = sign(x) [m^2 + 4 (1 + m) sin^2(y/2)] / (-m (2 + m))``, ``m = expm1(-|x|)``
+    (as :func:`~hydrosleigh.sleigh.special.cosh_minus_cos_over_sinh`, with one exponential).
+    """
+    J, M, N, L1, L2, Z = (out[name] for name in ("J", "M", "N", "L1", "L2", "Z"))
+    np.copyto(J, f[:, 0])
+    np.copyto(M, f[:, 4])
+    np.copyto(N, f[:, 8])
+    np.multiply(f[:, 2] + f[:, 6], 0.5, out=L1)
+    np.multiply(f[:, 1] + f[:, 3], -0.5, out=L2)
+    np.multiply(f[:, 5] + f[:, 7], 0.5, out=Z)
+    D, E = out["D"], out["E"]
+    np.subtract(M * J, L2**2, out=D)
+    np.add(J * Z**2 + 2.0 * L1 * L2 * Z, M * L1**2, out=E)
+    with np.errstate(divide="ignore", invalid="ignore"):  # E = 0 (L1 = Z = 0) and Z = 0 masked below
+        alpha, c1 = out["alpha"], out["c1"]
+        np.divide(-D * Z, E, out=alpha)
+        np.divide(D * L1, E, out=out["beta"])
+        root_d = np.sqrt(D)
+        np.divide(root_d * (Z * L2 + M * L1), E, out=c1)
+        np.divide(root_d * (L1 * L2 + Z * J), E, out=out["c2"])
+        np.divide(-L1, Z, out=out["center_point_y"])
+        np.abs(out["center_point_y"], out=out["radius"])
+        m = np.expm1(-np.pi * np.abs(alpha))
+        sine = np.sin(0.5 * np.pi * c1)
+        ratio = (m * m + 4.0 * (1.0 + m) * (sine * sine)) / (-m * (2.0 + m))
+        np.sqrt(2.0 * np.pi * D / Z**2 * (np.abs(alpha) * ratio) / (c1**2 + alpha**2), out=out["center_distance"])
+        np.divide(E, D, out=out["stability_rate"])
+    out["center_point_x"].fill(0.0)
+    np.negative(np.sign(Z), out=out["limit_rotation"], casting="unsafe")  # lim omega = A alpha, alpha = -DZ/E
+    np.sign(Z, out=out["past_rotation"], casting="unsafe")
+    straight = Z == 0.0
+    np.logical_and(straight, L1 == 0.0, out=out["has_invariant_measure"])
+    out["turning_angle"].fill(np.nan)
+    out["loops"].fill(np.nan)
+    if straight.any():
+        for name in ("radius", "center_point_x", "center_point_y", "center_distance"):
+            out[name][straight] = np.nan
+        turning = straight & (L1 != 0.0)
+        out["turning_angle"][turning] = np.abs(c1[turning]) * np.pi
+        out["loops"][turning] = np.floor(out["turning_angle"][turning] / (2.0 * np.pi))
+        out["stability_rate"][out["has_invariant_measure"]] = np.nan
 
 
 def _limit_centers(p: dict, where: np.ndarray) -> dict[str, np.ndarray]:
