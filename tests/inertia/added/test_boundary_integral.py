@@ -287,3 +287,22 @@ def test_random_inscribed_polygons_obey_kelvins_minimum_energy_bound(angles, shi
     # polygon inscribed in the unit circle stays below the circle's 2 rho pi in every direction
     translational = ccw.about((shift, shift))[1:, 1:] + lamina_inertia(Polygon(vertices)).area * np.eye(2)
     assert np.all(np.linalg.eigvalsh(translational) < 2.0 * np.pi)
+
+
+@pytest.mark.parametrize(("aspect", "coefficient"), [
+    (5.0, 1.21), (2.0, 1.36), (0.5, 1.70), (0.2, 1.98),
+    pytest.param(10.0, 1.14, marks=pytest.mark.slow), pytest.param(0.1, 2.23, marks=pytest.mark.slow),
+])
+def test_rectangles_against_the_literature_table(aspect, coefficient):
+    # Newman (1977) table 4.2: m = C rho pi a^2 for a rectangle of half-width a across the motion and
+    # half-length b = a / aspect along it; tolerance 0.01 on C (the table's rounding and its sources)
+    half_length = 1.0 / aspect
+    rectangle = Polygon([(-half_length, -1.0), (half_length, -1.0), (half_length, 1.0), (-half_length, 1.0)])
+    assert added_inertia(rectangle).matrix[1, 1] / np.pi == pytest.approx(coefficient, abs=0.01)
+
+
+def test_l_shape_is_symmetric_about_its_diagonal():
+    # reflection in y = x swaps v1 and v2 and reverses the rotation: m11 = m22, m_omega1 = -m_omega2
+    l_shape = added_inertia(Polygon([(0, 0), (2, 0), (2, 1), (1, 1), (1, 2), (0, 2)])).matrix
+    assert l_shape[1, 1] == pytest.approx(l_shape[2, 2], rel=1e-8)  # tolerance: corner-solver accuracy
+    assert l_shape[0, 1] == pytest.approx(-l_shape[0, 2], rel=1e-8)
