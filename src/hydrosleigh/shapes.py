@@ -684,6 +684,8 @@ def _faces_array(faces, parameter: str, n_vertices: int) -> np.ndarray:
             face = [int(i) for i in face]
         except (TypeError, ValueError) as exc:
             raise _shape_error(parameter, f"face {k} must be a list of vertex indices") from exc
+        if len(face) == 4 and face[3] == face[2]:  # a triangle in Capytaine's quad layout
+            face = face[:3]
         if len(face) not in (3, 4):
             raise _shape_error(parameter, f"face {k} has {len(face)} vertices (triangles or quads only)")
         if len(set(face)) != len(face):
@@ -737,7 +739,8 @@ class Mesh:
 
     Every edge must be shared by exactly two faces, traversed in opposite directions (a closed,
     consistently oriented surface). Inward-oriented meshes are flipped, so the normals point into the fluid.
-    ``faces`` is stored as an (m, 4) array, triangles repeating their last vertex.
+    ``faces`` is stored as an (m, 4) array, triangles repeating their last vertex (and such quads are read
+    back as triangles).
     """
 
     vertices: np.ndarray
