@@ -27,7 +27,6 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 from ._validate import as_sequence
 from .errors import HydrosleighError, ScenarioError, ShapeError
@@ -159,6 +158,8 @@ def _simple_polyline(points: np.ndarray, parameter: str, *, what: str = "vertex"
     if points.shape[0] < 3:
         plural = "vertices" if what == "vertex" else f"{what}s"
         raise _shape_error(parameter, f"needs at least 3 {plural}, got {points.shape[0]}")
+    from scipy.spatial import cKDTree
+
     scale = float(np.max(np.abs(points))) or 1.0
     repeats = cKDTree(points).query_pairs(1e-12 * scale, output_type="ndarray")
     if len(repeats):
