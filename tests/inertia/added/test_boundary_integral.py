@@ -21,7 +21,17 @@ from hydrosleigh.inertia.added.boundary_integral import (
     solve_added_inertia,
 )
 from hydrosleigh.inertia.transport import transport_planar
-from hydrosleigh.shapes import Circle, Ellipse, FourierCurve, Naca4, Points, Polygon, Superellipse, lamina_inertia
+from hydrosleigh.shapes import (
+    Circle,
+    Ellipse,
+    FourierCurve,
+    Naca4,
+    Points,
+    Polygon,
+    SmoothBoundary,
+    Superellipse,
+    lamina_inertia,
+)
 
 SQUARE = Polygon([(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)])
 
@@ -306,3 +316,24 @@ def test_l_shape_is_symmetric_about_its_diagonal():
     l_shape = added_inertia(Polygon([(0, 0), (2, 0), (2, 1), (1, 1), (1, 2), (0, 2)])).matrix
     assert l_shape[1, 1] == pytest.approx(l_shape[2, 2], rel=1e-8)  # tolerance: corner-solver accuracy
     assert l_shape[0, 1] == pytest.approx(-l_shape[0, 2], rel=1e-8)
+
+
+def test_translations_of_a_conformal_image_match_sedovs_formula():
+    # the exterior of |zeta| = 1 mapped by z = c zeta + sum a_k zeta^-k (univalent: sum k |a_k| < c) has
+    # m11 = rho (2 pi c^2 - A - 2 pi Re(c a1)), m22 = rho (2 pi c^2 - A + 2 pi Re(c a1)),
+    # m12 = -2 pi rho Im(c a1), A = pi (c^2 - sum k |a_k|^2) (Sedov 1965, ch. 1; Korotkin 2009, § 1.5)
+    c, coefficients = 1.0, {1: 0.2 + 0.1j, 2: 0.1, 3: -0.05j}
+
+    def evaluate(t):
+        e = np.exp(1j * t)
+        terms = [(k, a * e ** (-k)) for k, a in coefficients.items()]
+        return (c * e + sum(v for _, v in terms), 1j * c * e - sum(1j * k * v for k, v in terms),
+                -c * e - sum(k * k * v for k, v in terms))
+
+    matrix = boundary_integral_added_inertia(SmoothBoundary(evaluate)).matrix
+    area = np.pi * (c * c - sum(k * abs(a) ** 2 for k, a in coefficients.items()))
+    a1 = coefficients[1]
+    expected = [2 * np.pi * c * c - area - 2 * np.pi * (c * a1).real, 2 * np.pi * c * c - area + 2 * np.pi * (
+        c * a1).real, -2 * np.pi * (c * a1).imag]
+    # tolerance: spectral accuracy (measured 1e-15)
+    np.testing.assert_allclose([matrix[1, 1], matrix[2, 2], matrix[1, 2]], expected, rtol=1e-12)
