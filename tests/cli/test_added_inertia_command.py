@@ -89,3 +89,21 @@ def test_bad_input_exits_2_with_one_line(tmp_path, capsys, text, args, message):
 def test_missing_file_exits_2(tmp_path, capsys):
     assert main(["added-inertia", str(tmp_path / "nope.toml")]) == 2
     assert "no such file" in capsys.readouterr().err
+
+
+def test_mesh_file_relative_to_the_shape_file(tmp_path, capsys):
+    pytest.importorskip("capytaine", reason="Capytaine (the [bem3d] extra) is not installed")
+    corners = [(x, y, z) for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]
+    faces = [(0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4), (1, 5, 7, 3)]
+    obj = [f"v {x} {y} {z}" for x, y, z in corners] + [f"f {' '.join(str(i + 1) for i in f)}" for f in faces]
+    (tmp_path / "meshes").mkdir()
+    (tmp_path / "meshes" / "cube.obj").write_text("\n".join(obj))
+    path = write(tmp_path, '[shape]\nkind = "mesh"\npath = "meshes/cube.obj"\n')
+    assert main(["added-inertia", path, "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["method"] == "capytaine" and data["nodes"] == 6
+    # a cube on six panels (one collocation point per face) is far too coarse for accuracy, but its symmetry is
+    # exact: equal translational terms (tolerance 1e-8); the face centres do not move normally under rotation
+    matrix = np.array(data["matrix"])
+    np.testing.assert_allclose(np.diag(matrix)[3:], matrix[3, 3], rtol=1e-8)
+    assert matrix[3, 3] > 0.0 and np.all(np.linalg.eigvalsh(matrix) > -1e-12)
