@@ -222,3 +222,17 @@ def test_numba_kernel_equals_numpy_path():
 def test_unknown_engine():
     with pytest.raises(HydrosleighError, match="engine"):
         batch.asymptotics(np.eye(3)[None], engine="cuda")
+
+
+@pytest.mark.parametrize("t", [np.linspace(-40.0, 40.0, 401), np.linspace(-3.0, 900.0, 50), np.array([-5.0, 0.0, 2.0])])
+def test_numba_trajectories_equal_numpy_path(t):
+    pytest.importorskip("numba", reason="numba (the [fast] extra) is not installed")
+    rows = _all_cases()
+    inertias = np.array([_matrix(c) for c, _, _ in rows])
+    omega0 = np.array([w for _, w, _ in rows])
+    v10 = np.array([v for _, _, v in rows])
+    fast = batch.trajectories(inertias, omega0, v10, t, phi0=0.4, x0=1.0, y0=2.0, engine="numba")
+    slow = batch.trajectories(inertias, omega0, v10, t, phi0=0.4, x0=1.0, y0=2.0, engine="numpy")
+    for name in ("omega", "v1", "phi", "x", "y"):
+        scale = max(1.0, float(np.max(np.abs(getattr(slow, name)))))
+        np.testing.assert_allclose(getattr(fast, name), getattr(slow, name), rtol=0, atol=1e-12 * scale, err_msg=name)

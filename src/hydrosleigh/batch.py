@@ -25,8 +25,13 @@ import numpy as np
 from ._validate import time_grid
 from .errors import HydrosleighError, InertiaError, OptionalDependencyError
 from .sleigh.explicit import ON_LINE_TOLERANCE
-from .sleigh.special import sech
-from .sleigh.trajectory import T_CUT, panel_widths, transition_configuration_arrays, uniform_positions
+from .sleigh.trajectory import (
+    T_CUT,
+    panel_widths,
+    transition_configuration_arrays,
+    transition_state_arrays,
+    uniform_positions,
+)
 
 # regime codes of BatchTrajectories.regime, in the order of REGIMES
 REGIMES = ("transition", "equilibrium", "all-equilibria", "rest")
@@ -201,7 +206,7 @@ class BatchTrajectories:
         return np.where(self.regime == TRANSITION, -self.tau0 / np.where(self.A > 0.0, self.A, 1.0), 0.0)
 
 
-def trajectories(inertias, omega0, v10, t, phi0=0.0, x0=0.0, y0=0.0) -> BatchTrajectories:
+def trajectories(inertias, omega0, v10, t, phi0=0.0, x0=0.0, y0=0.0, *, engine: str = "auto") -> BatchTrajectories:
     """Exact trajectories of ``n`` sleighs from their states at ``t = 0``.
 
     Parameters
@@ -214,6 +219,9 @@ def trajectories(inertias, omega0, v10, t, phi0=0.0, x0=0.0, y0=0.0) -> BatchTra
         Strictly increasing times, shared by all cases (negative times allowed).
     phi0, x0, y0 : scalars or (n,) arrays
         Initial configuration.
+    engine : {"auto", "numpy", "numba"}
+        ``"numba"``: the compiled uniform-grid kernel (:mod:`hydrosleigh.sleigh._fast`, extra ``[fast]``);
+        ``"auto"``: numba when installed and the batch has at least ``NUMBA_THRESHOLD`` samples in all.
 
     Returns
     -------
@@ -237,15 +245,18 @@ def trajectories(inertias, omega0, v10, t, phi0=0.0, x0=0.0, y0=0.0) -> BatchTra
         omega0[still, None], v10[still, None], t[None, :], phi0[still, None], x0[still, None], y0[still, None]
     )
     columns = {**c, **k, **s, "phi0": phi0, "x0": x0, "y0": y0}
-    for rows in _transition_chunks(columns, np.flatnonzero(moving), t.size):
-        p = {name: value[rows] for name, value in columns.items()}
-        T = p["A"][:, None] * t + p["tau0"][:, None]
-        omega[rows] = p["A"][:, None] * (p["alpha"][:, None] * np.tanh(T) + (p["sigma"] * p["c1"])[:, None] * sech(T))
-        v1[rows] = p["A"][:, None] * (p["beta"][:, None] * np.tanh(T) + (p["sigma"] * p["c2"])[:, None] * sech(T))
-        phi[rows], x[rows], y[rows] = transition_configuration_arrays(
-            *(p[name] for name in ("A", "tau0", "sigma", "alpha", "beta", "c1", "c2", "Z", "L1", "D",
-                                   "phi0", "x0", "y0")), t,
-        )
+    names = ("A", "tau0", "sigma", "alpha", "beta", "c1", "c2", "Z", "L1", "D", "phi0", "x0", "y0")
+    if _compiled_kernel(engine, n * t.size) is not None:
+        rows = np.flatnonzero(moving)
+        if rows.size:
+            state = transition_state_arrays(*(columns[name][rows] for name in names), t, engine="numba")
+            omega[rows], v1[rows], phi[rows], x[rows], y[rows] = state
+    else:
+        for rows in _transition_chunks(columns, np.flatnonzero(moving), t.size):
+            p = {name: value[rows] for name, value in columns.items()}
+            omega[rows], v1[rows], phi[rows], x[rows], y[rows] = transition_state_arrays(
+                *(p[name] for name in names), t
+            )
     return BatchTrajectories(t=t, omega=omega, v1=v1, phi=phi, x=x, y=y, energy=s["energy"], A=s["A"],
                              sigma=s["sigma"], tau0=s["tau0"], regime=s["regime"])
 

@@ -27,6 +27,7 @@ import functools
 
 import numpy as np
 
+from ..errors import HydrosleighError, OptionalDependencyError
 from .explicit import TRANSITION, ExplicitSolution
 from .special import LOG2, gudermannian, log_cosh
 
@@ -50,6 +51,7 @@ def _antiderivative_matrix(nodes: np.ndarray, weights: np.ndarray) -> np.ndarray
 
 
 _ANTIDERIVATIVE = _antiderivative_matrix(_NODES, _WEIGHTS)
+_ANTIDERIVATIVE_T = np.ascontiguousarray(_ANTIDERIVATIVE.T)
 
 
 def _legendre_values(x: np.ndarray, degree: int) -> np.ndarray:
@@ -63,27 +65,31 @@ def _legendre_values(x: np.ndarray, degree: int) -> np.ndarray:
 
 
 @functools.lru_cache(maxsize=64)
-def _group_basis(group: int) -> np.ndarray:
-    """``P_k`` at the local coordinates ``-1 + 2 j / group`` of the samples inside a panel."""
-    basis = _legendre_values(-1.0 + 2.0 * np.arange(group) / group, GAUSS_ORDER)
+def _group_basis_T(group: int) -> np.ndarray:
+    """``P_k`` at the local coordinates ``-1 + 2 j / group`` of the samples inside a panel, ``(K + 1, g)``."""
+    basis = np.ascontiguousarray(_legendre_values(-1.0 + 2.0 * np.arange(group) / group, GAUSS_ORDER).T)
     basis.flags.writeable = False
     return basis
 
 
-def _fast_heading_terms(s, sigma_c1, alpha):
-    """``Phi(s) = sigma c1 gd(s) + alpha log cosh s`` and ``sech s``, ``tanh s`` from one exponential.
+def _heading_terms(s, sigma_c1, alpha, offset, with_tanh: bool):
+    """``phi(s) = sigma c1 gd(s) + alpha log cosh s + offset``, ``sech s`` and (if asked) ``tanh s``, from
+    one exponential.
 
-    Absolute accuracy ~1e-16 (enough for an integrand); uses ``gd(s) = sign(s)(pi/2 - 2 arctan e^{-|s|})``.
+    Absolute accuracy ~1e-16 (enough for an integrand); uses ``gd(s) = sign(s)(pi/2 - 2 arctan e^{-|s|})``
+    and ``log cosh s = |s| + log1p(e^{-2|s|}) - log 2``.
     """
     a = np.abs(s)
     e = np.exp(-a)
     e2 = e * e
+    one_plus = 1.0 + e2
     sign = np.sign(s)
-    gd = sign * (_HALF_PI - 2.0 * np.arctan(e))
-    lc = a + np.log1p(e2) - LOG2
-    sech = 2.0 * e / (1.0 + e2)
-    tanh = sign * (1.0 - e2) / (1.0 + e2)
-    return sigma_c1 * gd + alpha * lc, sech, tanh
+    angle = (sign * (_HALF_PI - 2.0 * np.arctan(e))) * sigma_c1
+    angle += (a + np.log1p(e2)) * alpha
+    angle += offset
+    sech = 2.0 * e / one_plus
+    tanh = sign * (1.0 - e2) / one_plus if with_tanh else None
+    return angle, sech, tanh
 
 
 def panel_widths(alpha, c1):
@@ -93,21 +99,28 @@ def panel_widths(alpha, c1):
     return 1.0 / np.maximum(1.0, (np.abs(alpha) + np.abs(c1)) / PHASE_PER_PANEL)
 
 
-def _panel_coefficients(integrand, lo, half, panels: int):
+def _panel_coefficients(integrand, lo, half, panels: int, extra=None):
     """Antiderivative coefficients on equal panels ``[lo + 2 p h, lo + 2 (p + 1) h]`` of each solution.
 
-    Returns ``(coefficients, starts)``: ``coefficients`` ``(2, n, P, K + 1)`` are the Legendre
-    coefficients (in the panel's local coordinate, scaled by ``h``) of ``int_{left edge}^s`` of the two
-    integrand components; ``starts`` ``(2, n, P + 1)`` the running integral from ``lo`` at the edges.
+    Returns ``(coefficients, starts, centres, extra_values)``: ``coefficients`` ``(2, n, P, K + 1)`` are the
+    Legendre coefficients (in the panel's local coordinate, scaled by ``h``) of ``int_{left edge}^s`` of
+    the two integrand components; ``starts`` ``(2, n, P + 1)`` the running integral from ``lo`` at the
+    edges; ``extra_values`` ``(2, n, K)`` the integrand at the optional ``extra`` nodes ``(n, K)``,
+    evaluated in the same call.
     """
-    n = lo.shape[0]
+    n, K = lo.shape[0], _NODES.size
     centres = lo[:, None] + half[:, None] * (2.0 * np.arange(panels) + 1.0)  # (n, P)
     nodes = centres[:, :, None] + half[:, None, None] * _NODES  # (n, P, K)
-    values = np.stack(integrand(nodes))  # (2, n, P, K)
-    coefficients = half[None, :, None, None] * (values @ _ANTIDERIVATIVE.T)  # (2, n, P, K + 1)
+    if extra is not None:
+        nodes = np.concatenate([nodes, extra[:, None, :]], axis=1)
+    values = integrand(nodes)  # (2, n, P [+ 1], K)
+    extra_values = values[:, :, panels, :] if extra is not None else None
+    flat = values[:, :, :panels, :].reshape(-1, K) @ _ANTIDERIVATIVE_T  # (2 n P, K + 1)
+    coefficients = flat.reshape(2, n, panels, K + 1) * half[None, :, None, None]
     totals = coefficients.sum(axis=3)  # the antiderivative at +1: P_k(1) = 1
-    starts = np.concatenate([np.zeros((2, n, 1)), np.cumsum(totals, axis=2)], axis=2)
-    return coefficients, starts, centres
+    starts = np.zeros((2, n, panels + 1))
+    np.cumsum(totals, axis=2, out=starts[:, :, 1:])
+    return coefficients, starts, centres, extra_values
 
 
 def _evaluate_running(coefficients, starts, centres, half, points, panels):
@@ -134,7 +147,7 @@ def _running_integral_general(integrand, T, tau):
     hi = np.maximum(np.max(T, axis=1), tau)
     panels = int(np.max(np.maximum(np.ceil((hi - lo) / integrand.widths), 1.0)))
     half = (hi - lo) / (2.0 * panels)
-    coefficients, starts, centres = _panel_coefficients(integrand, lo, half, panels)
+    coefficients, starts, centres, _ = _panel_coefficients(integrand, lo, half, panels)
     running = _evaluate_running(coefficients, starts, centres, half, np.concatenate([T, tau[:, None]], 1),
                                 panels)
     return running[:, :, :-1] - running[:, :, -1:]
@@ -167,49 +180,74 @@ def _running_integral_grid(integrand, T0, step_T, tau, m: int, group: int, split
     n = T0.shape[0]
     panels = -(-(m - 1) * split // group)
     half = 0.5 * step_T * group / split
-    coefficients, starts, centres = _panel_coefficients(integrand, T0, half, panels)
-    if group == 1:
-        at_samples = starts[:, :, ::split][:, :, :m]
-    else:
-        inner = np.concatenate([starts[:, :, :-1, None] + coefficients @ _group_basis(group).T,
-                                starts[:, :, -1:, None].repeat(group, axis=3)], axis=2)
-        at_samples = inner.reshape(2, n, -1)[:, :, :m]
-    # tau: the running integral at its panel's left edge plus one Gauss rule from that edge to tau
+    # tau: the running integral at its panel's left edge plus one Gauss rule from that edge to tau,
+    # whose nodes join the panels' in one evaluation of the integrand
     index = np.clip(np.floor((tau - T0) / (2.0 * half)), 0, panels - 1).astype(np.int64)
     edge = T0 + 2.0 * half * index
     part = 0.5 * (tau - edge)
-    nodes = (edge + part)[:, None] + part[:, None] * _NODES  # (n, K)
-    pieces = np.stack(integrand(nodes[:, None, :]))[:, :, 0, :] @ _WEIGHTS  # (2, n)
-    at_tau = starts[:, np.arange(n), index] + part * pieces
+    extra = (edge + part)[:, None] + part[:, None] * _NODES  # (n, K)
+    coefficients, starts, centres, extra_values = _panel_coefficients(integrand, T0, half, panels, extra)
+    if group == 1:
+        at_samples = starts[:, :, ::split][:, :, :m]
+    else:
+        K1 = _NODES.size + 1
+        inside = (coefficients.reshape(-1, K1) @ _group_basis_T(group)).reshape(2, n, panels, group)
+        inside += starts[:, :, :-1, None]
+        at_samples = np.concatenate([inside.reshape(2, n, -1), starts[:, :, -1:]], axis=2)[:, :, :m]
+    at_tau = starts[:, np.arange(n), index] + part * (extra_values @ _WEIGHTS)
     return at_samples - at_tau[:, :, None]
 
 
-def transition_configuration_arrays(A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0, t):
-    """``(phi, x, y)`` of many transition-regime solutions at once, each ``(n, m)``.
+def transition_state_arrays(A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0, t, engine="numpy"):
+    """``(omega, v1, phi, x, y)`` of many transition-regime solutions at once, each ``(n, m)``.
 
     Every argument but ``t`` is an ``(n,)`` array (the constants of :class:`ExplicitSolution`, the
     inertia's ``Z, L1, D`` and the initial configuration); ``t`` is ``(m,)`` (shared) or ``(n, m)``.
-    ``Z = 0`` and ``Z != 0`` solutions may be mixed. A uniform grid spanning ``t = 0`` takes the panel-per-samples path
-    (:func:`_running_integral_grid`), any other grid the clamped general one.
+    ``Z = 0`` and ``Z != 0`` solutions may be mixed. ``omega, v1`` are eq. (sol), ``phi`` eq. (phi's)
+    (``tanh``, ``sech``, ``gd`` and ``log cosh`` from one exponential, see :func:`_heading_terms`);
+    a uniform grid spanning ``t = 0`` takes the panel-per-samples path of the quadrature
+    (:func:`_running_integral_grid`), any other grid the clamped general one. ``engine="numba"`` runs the
+    grid path compiled (:mod:`hydrosleigh.sleigh._fast`, the optional extra ``[fast]``).
     """
+    t = np.asarray(t, dtype=np.float64)
+    if engine == "numba":
+        columns = np.array([A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0], dtype=np.float64).T
+        fast = _numba_states(np.ascontiguousarray(columns), t)
+        if fast is not None:
+            state, skipped = fast
+            if np.any(skipped):
+                rows = np.flatnonzero(skipped)
+                rest = transition_state_arrays(*columns[rows].T, t, engine="numpy")
+                for full, part in zip(state, rest, strict=True):
+                    full[rows] = part
+            return tuple(state)
+    elif engine != "numpy":
+        raise HydrosleighError(f"engine must be 'numpy' or 'numba', got {engine!r}")
     A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0 = (
         np.asarray(v, dtype=np.float64)[:, None]
         for v in (A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0)
     )
-    t = np.asarray(t, dtype=np.float64)
-    T = A * t + tau0  # (n, m)
-    sigma_c1 = sigma * c1
+    sigma_c1, sigma_c2 = sigma * c1, sigma * c2
     phase0 = sigma_c1 * gudermannian(tau0) + alpha * log_cosh(tau0)
-    phi = phi0 + ((sigma_c1 * gudermannian(T) + alpha * log_cosh(T)) - phase0)  # as ExplicitSolution.phi
+    offset_phi = phi0 - phase0 - LOG2 * alpha  # phi = phi0 + Phi(T) - Phi(tau0), eq. (phi's)
     line = Z == 0.0
-    integrand = _Integrand(sigma_c1, alpha, phase0, phi0, line, beta, sigma * c2)
-    drift = _drift(integrand, A[:, 0], tau0[:, 0], T, t)
     safe_Z = np.where(line, 1.0, Z)
     offset = np.where(line, 0.0, -L1 / safe_Z)  # body y-coordinate of C
     scale = np.where(line, 1.0, sigma * np.sqrt(D) / safe_Z)
+    x_const, y_const = x0 - offset * np.sin(phi0), y0 + offset * np.cos(phi0)
+    T = A * t + tau0  # (n, m)
+    phi, sech, tanh = _heading_terms(T, sigma_c1, alpha, offset_phi, True)
+    omega = A * (alpha * tanh + sigma_c1 * sech)
+    v1 = A * (beta * tanh + sigma_c2 * sech)
+    integrand = _Integrand(sigma_c1, alpha, offset_phi, line, beta, sigma_c2)
+    drift = _drift(integrand, A[:, 0], tau0[:, 0], T, t)
     sin_phi, cos_phi = np.sin(phi), np.cos(phi)
-    x = (x0 - offset * np.sin(phi0)) + scale * drift[0] + offset * sin_phi
-    y = (y0 + offset * np.cos(phi0)) + scale * drift[1] - offset * cos_phi
+    x = drift[0] * scale
+    x += offset * sin_phi
+    x += x_const
+    y = drift[1] * scale
+    y -= offset * cos_phi
+    y += y_const
     if drift.clamped:  # Z = 0 past the cut: straight lines with the limit speed A beta sign(T)
         beyond = line & (np.abs(T) > T_CUT)
         if np.any(beyond):
@@ -217,59 +255,93 @@ def transition_configuration_arrays(A, tau0, sigma, alpha, beta, c1, c2, Z, L1, 
             travel = np.where(beyond, (T - np.clip(T, -T_CUT, T_CUT)) / safe_A * (A * beta * np.sign(T)), 0.0)
             x = x + travel * cos_phi
             y = y + travel * sin_phi
-    return phi, x, y
+    return omega, v1, phi, x, y
+
+
+def transition_configuration_arrays(A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0, t):
+    """``(phi, x, y)`` of :func:`transition_state_arrays`."""
+    return transition_state_arrays(A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0, t)[2:]
 
 
 class _Integrand:
     """``w(s) (cos phi(s), sin phi(s))`` with ``w = sech s`` (the point C, ``Z != 0``) or
     ``w = beta tanh s + sigma c2 sech s`` (the point P itself, ``Z = 0``); parameters are ``(n, 1)``."""
 
-    def __init__(self, sigma_c1, alpha, phase0, phi0, line, beta, sigma_c2):
+    def __init__(self, sigma_c1, alpha, offset_phi, line, beta, sigma_c2):
         k3 = lambda a: a[:, :, None]  # noqa: E731 - (n, 1) parameters against (n, P, K) nodes
-        self.sigma_c1, self.alpha, self.phase0, self.phi0 = k3(sigma_c1), k3(alpha), k3(phase0), k3(phi0)
+        self.sigma_c1, self.alpha = k3(sigma_c1), k3(alpha)
+        self.offset = k3(offset_phi)  # the constant part of phi(s)
         self.line, self.beta, self.sigma_c2 = k3(line), k3(beta), k3(sigma_c2)
         self.any_line = bool(np.any(line))
         self.widths = panel_widths(alpha[:, 0], sigma_c1[:, 0])
 
     def __call__(self, s):
-        angle, sech, tanh = _fast_heading_terms(s, self.sigma_c1, self.alpha)
-        angle = self.phi0 + (angle - self.phase0)
+        """The two components, stacked: ``(2,) + s.shape``."""
+        angle, sech, tanh = _heading_terms(s, self.sigma_c1, self.alpha, self.offset, self.any_line)
         weight = np.where(self.line, self.beta * tanh + self.sigma_c2 * sech, sech) if self.any_line else sech
-        return weight * np.cos(angle), weight * np.sin(angle)
+        values = np.empty((2,) + s.shape)
+        np.cos(angle, out=values[0])
+        np.sin(angle, out=values[1])
+        values *= weight
+        return values
 
 
 class _Drift(np.ndarray):
     clamped = False
 
 
+def _grid_plan(A, tau0, t, widths):
+    """``(group, split)`` of the panel-per-samples path when ``t`` is uniform and that path is not much
+    dearer than the clamped general one (a coarse grid over a long span); else ``None``."""
+    if not uniform_grid(t):
+        return None
+    m = t.shape[-1]
+    step_T = A * ((t[-1] - t[0]) / (m - 1))
+    group, split = _grid_layout(step_T, widths, m - 1)
+    first, last, tau_c = (np.clip(v, -T_CUT, T_CUT) for v in (A * t[0] + tau0, A * t[-1] + tau0, tau0))
+    span = np.maximum(last, tau_c) - np.minimum(first, tau_c)
+    general_panels = np.max(np.ceil(span / widths)) + 1.0
+    return (group, split) if (m - 1) * split / group <= 2.0 * general_panels + 8.0 else None
+
+
 def _drift(integrand, A, tau0, T, t):
     """The running integral ``int_{tau0}^{T}`` of the integrand, ``(2, n, m)``, by the cheaper path."""
-    m = t.shape[-1]
-    clamped_T = np.clip(T, -T_CUT, T_CUT)
-    tau_c = np.clip(tau0, -T_CUT, T_CUT)
-    if uniform_grid(t):
-        step_T = A * ((t[-1] - t[0]) / (m - 1))
-        group, split = _grid_layout(step_T, integrand.widths, m - 1)
-        span = np.maximum(np.max(clamped_T, axis=1), tau_c) - np.minimum(np.min(clamped_T, axis=1), tau_c)
-        general_panels = np.max(np.ceil(span / integrand.widths)) + 1.0
-        if (m - 1) * split / group <= 2.0 * general_panels + 8.0:
-            drift = _running_integral_grid(integrand, T[:, 0], step_T, tau0, m, group, split)
-            return drift.view(_Drift)
-    drift = _running_integral_general(integrand, clamped_T, tau_c).view(_Drift)
+    plan = _grid_plan(A, tau0, t, integrand.widths)
+    if plan is not None:
+        step_T = A * ((t[-1] - t[0]) / (t.shape[-1] - 1))
+        return _running_integral_grid(integrand, T[:, 0], step_T, tau0, t.shape[-1], *plan).view(_Drift)
+    drift = _running_integral_general(integrand, np.clip(T, -T_CUT, T_CUT), np.clip(tau0, -T_CUT, T_CUT))
+    drift = drift.view(_Drift)
     drift.clamped = True
     return drift
 
 
+def _numba_states(columns, t):
+    """The compiled uniform-grid path (:mod:`hydrosleigh.sleigh._fast`) for the ``(n, 13)`` constants
+    ``columns`` (as :func:`transition_state_arrays` takes them): ``(state, skipped)``, or ``None`` when
+    ``t`` is not a uniform grid; rows in ``skipped`` need the general path."""
+    try:
+        from . import _fast
+    except ImportError as exc:
+        raise OptionalDependencyError("engine='numba' needs numba: pip install \"hydrosleigh[fast]\"") from exc
+    if t.ndim != 1 or not _fast.uniform(t):
+        return None
+    n, m = columns.shape[0], t.size
+    out = [np.empty((n, m)) for _ in range(5)]
+    skipped = np.zeros(n, dtype=np.bool_)
+    _fast.grid_states(columns, t, PHASE_PER_PANEL, _NODES, _WEIGHTS, _ANTIDERIVATIVE_T, *out, skipped)
+    return out, skipped
+
+
+def _solution_arrays(sol: ExplicitSolution, x0: float, y0: float):
+    inertia = sol.inertia
+    return [[v] for v in (sol.A, sol.tau0, sol.sigma, sol.alpha, sol.beta, sol.c1, sol.c2, inertia.Z,
+                          inertia.L1, inertia.D, sol.phi0, x0, y0)]
+
+
 def transition_positions(sol: ExplicitSolution, t, x0: float, y0: float):
     """``(phi, x, y)`` at the times ``t`` for a solution in the transition regime."""
-    t = np.asarray(t, dtype=np.float64)
-    inertia = sol.inertia
-    phi, x, y = transition_configuration_arrays(
-        *([v] for v in (sol.A, sol.tau0, sol.sigma, sol.alpha, sol.beta, sol.c1, sol.c2, inertia.Z,
-                        inertia.L1, inertia.D, sol.phi0, x0, y0)),
-        t.reshape(-1),
-    )
-    return phi[0].reshape(t.shape), x[0].reshape(t.shape), y[0].reshape(t.shape)
+    return exact_state(sol, t, x0, y0)[2:]
 
 
 def uniform_positions(omega, v1, t, phi0, x0, y0):
@@ -290,3 +362,17 @@ def exact_configuration(sol: ExplicitSolution, t, x0: float = 0.0, y0: float = 0
     if sol.regime == TRANSITION:
         return transition_positions(sol, t, x0, y0)
     return uniform_positions(sol.omega0, sol.v10, t, sol.phi0, x0, y0)
+
+
+def exact_state(sol: ExplicitSolution, t, x0: float = 0.0, y0: float = 0.0, engine: str = "numpy"):
+    """``(omega, v1, phi, x, y)`` at the times ``t`` for any regime, sharing the work between them.
+
+    Equal to ``sol.omega(t), sol.v1(t), sol.phi(t)`` and :func:`exact_configuration` to rounding;
+    ``engine="numba"`` compiles the uniform-grid path (the optional extra ``[fast]``).
+    """
+    t = np.asarray(t, dtype=np.float64)
+    if sol.regime != TRANSITION:
+        phi, x, y = uniform_positions(sol.omega0, sol.v10, t, sol.phi0, x0, y0)
+        return np.full(t.shape, sol.omega0), np.full(t.shape, sol.v10), phi, x, y
+    state = transition_state_arrays(*_solution_arrays(sol, x0, y0), t.reshape(-1), engine=engine)
+    return tuple(a[0].reshape(t.shape) for a in state)
