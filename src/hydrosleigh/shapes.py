@@ -325,8 +325,8 @@ class Superellipse:
         Positive semi-axes.
     exponent : float
         ``n >= 2`` (convex, finite curvature). The curve is analytic when ``n`` is an even integer
-        (spectral convergence of the solver); otherwise it has about ``n`` continuous derivatives at the
-        axis points, and the solver converges algebraically.
+        (spectral convergence of the solver); otherwise it has only about ``n`` continuous derivatives at
+        the four axis points, and the solver treats it as four arcs with graded nodes at those points.
     center, orientation :
         As for :class:`Ellipse`.
     """
@@ -359,10 +359,28 @@ class Superellipse:
         d2r = -(1.0 / n) * (-(1.0 / n + 1.0) * f ** (-1.0 / n - 2.0) * df * df + f ** (-1.0 / n - 1.0) * d2f)
         return r, dr, d2r
 
-    def boundary(self) -> SmoothBoundary:
-        n = self.exponent
-        smooth = "analytic" if float(n).is_integer() and int(n) % 2 == 0 else int(math.floor(n))
-        return SmoothBoundary(_placed(_polar(self._radius), self.center, self.orientation), smooth)
+    @property
+    def is_analytic(self) -> bool:
+        """True when the exponent is an even integer (the curve is analytic)."""
+        return float(self.exponent).is_integer() and int(self.exponent) % 2 == 0
+
+    def boundary(self) -> SmoothBoundary | PiecewiseBoundary:
+        """Analytic (even integer exponent): one periodic curve. Otherwise four quarter arcs joined at the
+        axis points, where ``|cos t|^n`` is not smooth, so that the solver grades its nodes there."""
+        curve = _placed(_polar(self._radius), self.center, self.orientation)
+        if self.is_analytic:
+            return SmoothBoundary(curve)
+        quarter = 0.5 * np.pi
+
+        def arc(k):
+            def evaluate(u):
+                z, dz, d2z = curve(quarter * (k + np.asarray(u, dtype=np.float64)))
+                return z, quarter * dz, quarter**2 * d2z
+
+            return evaluate
+
+        segments = tuple(arc(k) for k in range(4))
+        return PiecewiseBoundary(segments, tuple(_arc_length(seg) for seg in segments))
 
 
 @dataclass(frozen=True)

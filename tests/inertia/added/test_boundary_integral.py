@@ -30,6 +30,8 @@ from hydrosleigh.shapes import (
     Polygon,
     SmoothBoundary,
     Superellipse,
+    _placed,
+    _polar,
     lamina_inertia,
 )
 
@@ -337,3 +339,14 @@ def test_translations_of_a_conformal_image_match_sedovs_formula():
         c * a1).real, -2 * np.pi * (c * a1).imag]
     # tolerance: spectral accuracy (measured 1e-15)
     np.testing.assert_allclose([matrix[1, 1], matrix[2, 2], matrix[1, 2]], expected, rtol=1e-12)
+
+
+def test_superellipse_with_an_odd_exponent_converges_fast_on_graded_arcs():
+    # |cos t|^3 is not smooth at the axis points: one periodic parametrisation converges like N^-3 (4e-9 at
+    # 2048 nodes), four graded arcs reach ~1e-12 by 256 nodes
+    shape = Superellipse((1.0, 0.5), 3.0, (0.2, 0.1), 0.3)
+    result = added_inertia(shape)
+    assert result.nodes <= 512 and result.error_estimate < 1e-6
+    periodic = SmoothBoundary(_placed(_polar(shape._radius), shape.center, shape.orientation), smoothness=3)
+    uniform = boundary_integral_added_inertia(periodic, nodes=2048).matrix
+    assert relative_error(result.matrix, uniform) < 1e-7  # tolerance: the uniform solve's own error, 4e-9

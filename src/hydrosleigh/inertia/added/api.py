@@ -9,7 +9,7 @@ shape         "auto" / "closed-form"                    numerical
 ============  ========================================  ==================================================
 Ellipse       Lamb § 72 (:mod:`.ellipse`)               "boundary-integral"
 Circle        Lamb § 72 (``A = B = R``)                 "boundary-integral"
-Superellipse  --                                        "boundary-integral" (auto)
+Superellipse  --                                        "boundary-integral" (auto, graded if n not even)
 FourierCurve  --                                        "boundary-integral" (auto)
 Polygon       --                                        "boundary-integral" (auto, graded at the corners)
 Naca4         --                                        "boundary-integral" (auto, graded at the edges)

@@ -200,8 +200,8 @@ def boundary_integral_added_inertia(boundary, density: float = 1.0, *, nodes: in
         Use exactly this many (even) nodes; the error estimate then compares with ``nodes // 2``.
     rtol : float, optional
         Target relative change (in the largest entry) between successive doublings of the node count:
-        By default ``1e-12`` for analytic curves, ``1e-7`` for finitely smooth ones (splines, Lamé
-        curves with odd exponents) and ``1e-6`` for curves with corners. The estimate is the
+        By default ``1e-12`` for analytic curves, ``1e-7`` for finitely smooth ones (the splines of
+        ``Points``) and ``1e-6`` for piecewise curves (corners, curvature jumps). The estimate is the
         coarser solve's error; the returned finer solve is better (spectrally so for smooth curves; by
         about ``2^-8`` for the square, ``10^-1`` for a NACA foil at 2048 nodes).
     max_nodes : int
