@@ -1,6 +1,7 @@
 """Time and error of the 2D boundary-integral added inertia against the number of nodes.
 
-Run: ``PYTHONPATH=src python benchmarks/bench_added_inertia.py``. Three tables:
+Run: ``PYTHONPATH=src python benchmarks/bench_added_inertia.py`` for the tables below; ``run()`` gives
+``benchmarks/run_all.py`` one summary row per case (a default adaptive solve). Three tables:
 
 * the ellipse A/B = 2, off-centre and rotated, against the closed form (Lamb § 72);
 * the square of side 2, against the exact Schwarz-Christoffel m11 (rotational entry against the finest run);
@@ -63,6 +64,33 @@ def table(title: str, run, counts, reference, repeats: int = 5) -> None:
         baseline = lu_baseline(n, repeats if n <= 1024 else 1)
         error = np.max(np.abs(tensor - reference)) / np.max(np.abs(reference))
         print(f"{n:7d} {1e3 * elapsed:10.2f} {1e3 * baseline:9.2f} {elapsed / baseline:6.1f} {error:11.2e}")
+
+
+def run() -> list[dict]:
+    """Summary rows for ``run_all.py``: default (adaptive) solves, baseline one LU of the final size."""
+    from _common import row
+
+    c = 2.0 / (np.sqrt(2.0) / 2.0 * beta(0.75, 0.5))
+    cases = [
+        ("ellipse A/B = 2, off-centre, rotated", Ellipse((2.0, 1.0), (0.3, -0.5), 0.7),
+         ellipse_added_inertia((2.0, 1.0), 1.0, (0.3, -0.5), 0.7), "< 50 ms, error <= 1e-10", (slice(None),) * 2),
+        ("square of side 2 (corners)", Polygon([(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)]),
+         np.full((3, 3), 2.0 * np.pi * c**2 - 4.0), "m11 vs Schwarz-Christoffel", (1, 1)),
+        ("NACA 0012 (sharp trailing edge)", Naca4("0012"), None, "estimate <= 1e-6", None),
+    ]
+    rows = []
+    for name, shape, reference, target, entry in cases:
+        seconds, result = best_time(lambda s=shape: added_inertia(s, method="boundary-integral"), 5)
+        baseline = lu_baseline(result.nodes, 5)
+        if reference is None:
+            accuracy = f"estimated {result.error_estimate:.1e}"
+        else:
+            error = np.max(np.abs(result.matrix[entry] - reference[entry])) / np.max(np.abs(reference))
+            accuracy = f"error {error:.1e}"
+        rows.append(row(f"added inertia: {name}", f"added_inertia (boundary integral, {result.nodes} nodes)",
+                        seconds, f"scipy lu_factor {result.nodes}x{result.nodes}", baseline, target, accuracy,
+                        f"the whole solve costs {seconds / baseline:.1f} LUs"))
+    return rows
 
 
 def main() -> int:
