@@ -112,7 +112,17 @@ def _segment_node_counts(lengths, total: int, minimum: int = 4) -> np.ndarray:
 
 
 def discretize(boundary, total: int, grading: int = 8) -> Nodes:
-    """The ``total`` equispaced-parameter nodes on a boundary (graded on each segment of a piecewise one)."""
+    """The ``total`` equispaced-parameter nodes on a boundary (graded on each segment of a piecewise one).
+
+    Parameters
+    ----------
+    boundary : SmoothBoundary or PiecewiseBoundary
+        The curve.
+    total : int
+        ``N``, even. A piecewise curve shares the nodes among its segments in proportion to their lengths
+        (at least 4 each); on a segment of parameter width ``W`` the node ``s`` maps to
+        ``u = w(2 pi s / W) / 2 pi`` with Kress's grading ``w`` of order ``grading``.
+    """
     parameter = _TWO_PI * np.arange(total) / total
     if isinstance(boundary, SmoothBoundary):
         z, dz, d2z = boundary.evaluate(parameter)
@@ -157,7 +167,14 @@ def _operators(nodes: Nodes, active: np.ndarray):
 
 
 def solve_added_inertia(nodes: Nodes, density: float = 1.0, reference: complex = 0.0) -> np.ndarray:
-    """The 3x3 added inertia about ``reference`` (body coordinates, body axes) from one discretisation."""
+    """The 3x3 added inertia about ``reference`` (body coordinates, body axes) from one discretisation.
+
+    Solves the Nyström system for the three Neumann data at once (one LU) and evaluates
+
+    .. math:: m_{jk} = -\rho \sum_i w_i\, \phi_j(t_i)\, g_k(t_i), \qquad w_i = \frac{2\pi}{N}|z'(t_i)|,
+
+    symmetrised (the asymmetry is at the level of the discretisation error).
+    """
     active = nodes.active
     double_layer, single_layer = _operators(nodes, active)
     z, dz = nodes.z[active] - reference, nodes.dz[active]
