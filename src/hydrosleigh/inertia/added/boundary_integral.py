@@ -171,7 +171,7 @@ def solve_added_inertia(nodes: Nodes, density: float = 1.0, reference: complex =
 
     Solves the Nyström system for the three Neumann data at once (one LU) and evaluates
 
-    .. math:: m_{jk} = -\rho \sum_i w_i\, \phi_j(t_i)\, g_k(t_i), \qquad w_i = \frac{2\pi}{N}|z'(t_i)|,
+    .. math:: m_{jk} = -\\rho \\sum_i w_i\\, \\phi_j(t_i)\\, g_k(t_i), \\qquad w_i = \\frac{2\\pi}{N}|z'(t_i)|,
 
     symmetrised (the asymmetry is at the level of the discretisation error).
     """
