@@ -173,14 +173,22 @@ class _Reader:
                     if key not in allowed:
                         raise self.error(f"{name}.{key}", f"unknown key (allowed: {', '.join(sorted(allowed))})")
 
+    def lookup(self, table: dict, table_name: str, key: str, default=None):
+        """``table[key]``, or ``default`` when absent; ``None`` as default means the key is required."""
+        if key in table:
+            return table[key]
+        if default is None:
+            raise self.error(f"{table_name}.{key}", "missing")
+        return default
+
     def number(self, table: dict, table_name: str, key: str, default=None, *, positive=False,
                nonnegative=False) -> float:
-        name = f"{table_name}.{key}"
         if key not in table:
-            if default is None:
-                raise self.error(name, "missing")
-            return default
-        value = table[key]
+            return self.lookup(table, table_name, key, default)
+        return self.real(table[key], f"{table_name}.{key}", positive=positive, nonnegative=nonnegative)
+
+    def real(self, value, name: str, *, positive=False, nonnegative=False) -> float:
+        """A finite real number (not a boolean), or an error naming ``name``."""
         if isinstance(value, bool) or not isinstance(value, int | float):
             raise self.error(name, f"must be a number, got {_type_name(value)}")
         value = float(value)
@@ -193,16 +201,10 @@ class _Reader:
         return value
 
     def pair(self, table: dict, table_name: str, key: str, default=None) -> tuple[float, float]:
-        name = f"{table_name}.{key}"
         if key not in table:
-            if default is None:
-                raise self.error(name, "missing")
-            return default
-        value = table[key]
-        if not isinstance(value, list) or len(value) != 2:
-            raise self.error(name, f"must be an array of two numbers, got {value!r}")
-        wrapped = {"0": value[0], "1": value[1]}
-        return (self.number(wrapped, name, "0"), self.number(wrapped, name, "1"))
+            return self.lookup(table, table_name, key, default)
+        first, second = self.vector(table[key], f"{table_name}.{key}", 2)
+        return float(first), float(second)
 
     # -- tables ----------------------------------------------------------------------------------
     def sleigh(self, data: dict):
@@ -221,27 +223,25 @@ class _Reader:
         if "matrix" in table:
             if len(table) > 1:
                 raise self.error("inertia.matrix", "give either matrix or J, L1, L2, M, N, Z, not both")
+            matrix = self.matrix(table, "inertia", "matrix", 3)
             try:
-                return PlanarInertia.from_matrix(self.matrix(table, "inertia", "matrix", 3))
+                return PlanarInertia.from_matrix(matrix)
             except HydrosleighError as exc:
                 raise self.error("inertia.matrix", str(exc)) from exc
         return PlanarInertia(**{k: self.number(table, "inertia", k) for k in ("J", "L1", "L2", "M", "N", "Z")})
 
     def matrix(self, table: dict, table_name: str, key: str, size: int) -> np.ndarray:
         name = f"{table_name}.{key}"
-        if key not in table:
-            raise self.error(name, "missing")
-        rows = table[key]
+        rows = self.lookup(table, table_name, key)
         if not isinstance(rows, list) or len(rows) != size or any(not isinstance(r, list) or len(r) != size
                                                                   for r in rows):
             raise self.error(name, f"must be a {size}x{size} array of arrays of numbers")
-        return np.array([[self.number({"v": v}, f"{name}[{i}][{j}]", "v") for j, v in enumerate(row)]
-                         for i, row in enumerate(rows)])
+        return np.array([[self.real(v, f"{name}[{i}][{j}]") for j, v in enumerate(row)] for i, row in enumerate(rows)])
 
     def vector(self, value, name: str, size: int) -> np.ndarray:
         if not isinstance(value, list) or len(value) != size:
             raise self.error(name, f"must be an array of {size} numbers")
-        return np.array([self.number({"v": v}, f"{name}[{i}]", "v") for i, v in enumerate(value)])
+        return np.array([self.real(v, f"{name}[{i}]") for i, v in enumerate(value)])
 
     def geometry(self, data: dict):
         body = data["body"]

@@ -178,3 +178,10 @@ def test_bad_input_subprocess_has_no_traceback(tmp_path):
     result = subprocess.run([sys.executable, "-m", "hydrosleigh", "asymptotics", str(path)],
                             capture_output=True, text=True, timeout=60)
     assert result.returncode == 2 and result.stderr.count("\n") == 1 and "Traceback" not in result.stderr
+
+
+def test_error_names_the_matrix_entry_once(tmp_path, capsys):
+    path = write(tmp_path, '[inertia]\nmatrix = [[1, 0, 0], [0, 1, "x"], [0, 0, 1]]\n')
+    assert main(["asymptotics", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert err.count(str(path)) == 1 and "inertia.matrix[1][2]: must be a number" in err
