@@ -142,3 +142,26 @@ def test_inverse_formula_of_the_paper(rng):
                       [Z * L1 + N * L2, J * N - L1**2, -L1 * L2 - J * Z],
                       [-Z * L2 - M * L1, -L1 * L2 - J * Z, J * M - L2**2]]) / np.linalg.det(inertia.matrix)
     assert np.allclose(paper, np.linalg.inv(inertia.matrix), rtol=1e-12, atol=1e-14)
+
+
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.integers(0, 2**32 - 1), st.floats(-5, 5), st.floats(-5, 5), st.floats(-1e3, 1e3))
+def test_energy_is_conserved_and_field_satisfied(seed, omega0, v10, t):
+    """Along the explicit solution H stays at its initial value (1e-12 relative) and the closed form
+    satisfies the reduced equations (central difference of the closed form vs the field, to 1e-5 A^2)."""
+    rng = np.random.default_rng(seed)
+    sleigh = random_sleigh(rng)
+    sol = sleigh.solution(omega0, v10)
+    omega, v1 = sol.omega(t), sol.v1(t)
+    assert np.isfinite(omega) and np.isfinite(v1) and np.isfinite(sol.phi(t))
+    assert np.isclose(sleigh.energy(omega, v1), sol.energy, rtol=1e-12, atol=1e-300)
+    h = 1e-5 / max(sol.A, 1e-3)
+    d_omega = (sol.omega(t + h) - sol.omega(t - h)) / (2 * h)
+    d_v1 = (sol.v1(t + h) - sol.v1(t - h)) / (2 * h)
+    field = sleigh.reduced_rhs(omega, v1)
+    scale = max(sol.A, 1e-12) ** 2 * 10 + 1e-300
+    assert abs(d_omega - field[0]) <= 1e-6 * scale and abs(d_v1 - field[1]) <= 1e-6 * scale
