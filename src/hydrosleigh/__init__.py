@@ -4,6 +4,7 @@ The hydrodynamic Chaplygin sleigh of Fedorov and Garcia-Naranjo, the Euler--Poin
 se(2)* and se(3)*, and added-inertia tensors of arbitrary shapes.
 """
 
+from . import shapes
 from .eps import EPSSystem
 from .errors import (
     ConstraintError,
@@ -13,12 +14,15 @@ from .errors import (
     ScenarioError,
     ShapeError,
 )
+from .inertia.added import added_inertia
 from .simulate import Trajectory
 from .sleigh import EllipticSleigh, PlanarInertia, PlanarSleigh, RigidSleigh
 
 __version__ = "0.1.0"
 
 __all__ = [
+    "added_inertia",
+    "shapes",
     "EPSSystem",
     "EllipticSleigh",
     "RigidSleigh",

@@ -10,8 +10,9 @@ Hydrodynamics*, table 4.2; Korotkin, *Added Masses of Ship Structures*, section 
 
 .. note:: **Discrepancy with the reference paper.** Eq. (E:Added_Inertia_Ellipse_Rot_Axes) gives the
    rotational entry as ``rho pi (A^2 - B^2)^2 / 4``, twice the value above. The value 1/8 is confirmed
-   independently in ``tests/inertia/test_ellipse.py`` by a boundary-element solution of the Neumann problem
-   and by the flat-plate limit ``rho pi A^4 / 8``. The paper's translational and coupling entries
+   independently by a plain panel solve (``tests/sleigh/test_added_inertia_panel.py``, within 0.5%), by the
+   spectral boundary-integral solver (``tests/inertia/added/test_boundary_integral.py``, to 1e-10) and by
+   the flat-plate limit ``rho pi A^4 / 8``. The paper's translational and coupling entries
    are right.
 """
 
