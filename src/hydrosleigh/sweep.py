@@ -66,6 +66,7 @@ import io
 import itertools
 import json
 import math
+import multiprocessing
 import os
 import re
 import shutil
@@ -607,7 +608,7 @@ def _execute(tasks: dict, workers: int | None, scheduler: str | None):
         for index, task in tasks.items():
             yield index, evaluate_chunk(task)
         return
-    with ProcessPoolExecutor(max_workers=min(workers, len(tasks))) as pool:
+    with ProcessPoolExecutor(max_workers=min(workers, len(tasks)), mp_context=_context()) as pool:
         futures = {pool.submit(evaluate_chunk, task): index for index, task in tasks.items()}
         try:
             for future in as_completed(futures):
@@ -615,6 +616,12 @@ def _execute(tasks: dict, workers: int | None, scheduler: str | None):
         finally:
             for future in futures:
                 future.cancel()
+
+
+def _context():
+    """``forkserver`` where it exists: no fork of a process that runs threads (progress bar, Dask)."""
+    methods = multiprocessing.get_all_start_methods()
+    return multiprocessing.get_context("forkserver" if "forkserver" in methods else methods[0])
 
 
 def _execute_dask(tasks: dict, scheduler: str):

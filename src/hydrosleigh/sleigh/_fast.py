@@ -96,7 +96,7 @@ def _basis(group, degree):
 
 
 @numba.njit(cache=True, nogil=True)
-def grid_states(params, t, phase_per_panel, nodes, weights, antiderivative_t, omega, v1, phi, x, y, skipped):
+def grid_states(params, t, max_width, phase_per_panel, nodes, weights, antiderivative_t, omega, v1, phi, x, y, skipped):
     """Fill the ``(n, m)`` outputs for the solutions ``params`` ``(n, 13)`` on the uniform grid ``t``.
 
     Columns of ``params``: ``A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0`` (transition
@@ -112,7 +112,7 @@ def grid_states(params, t, phase_per_panel, nodes, weights, antiderivative_t, om
                                               params[i, 4], params[i, 5], params[i, 6])
         Z, L1, D, phi0, x0, y0 = params[i, 7], params[i, 8], params[i, 9], params[i, 10], params[i, 11], params[i, 12]
         sigma_c1, sigma_c2 = sigma * c1, sigma * c2
-        width = 1.0 / max(1.0, (abs(alpha) + abs(sigma_c1)) / phase_per_panel)
+        width = max_width / max(1.0, max_width * (abs(alpha) + abs(sigma_c1)) / phase_per_panel)
         lo = A * t[0] + tau0
         step_T = A * ((t[m - 1] - t[0]) / (m - 1))
         group, split = _layout(step_T, width, m - 1, lo, A * t[m - 1] + tau0, tau0)

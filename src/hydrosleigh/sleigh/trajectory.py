@@ -33,6 +33,7 @@ from .special import LOG2, gudermannian, log_cosh
 
 T_CUT = 40.0  # sech(40) = 8.5e-18
 GAUSS_ORDER = 20
+MAX_PANEL_WIDTH = 1.25  # in T: half-width 0.625 against the poles of sech at +-i pi/2 (error ~5^-20)
 PHASE_PER_PANEL = 3.0  # radians of phi per panel at most (20 nodes resolve it to ~1e-15)
 _NODES, _WEIGHTS = np.polynomial.legendre.leggauss(GAUSS_ORDER)
 _HALF_PI = 0.5 * np.pi
@@ -93,10 +94,10 @@ def _heading_terms(s, sigma_c1, alpha, offset, with_tanh: bool):
 
 
 def panel_widths(alpha, c1):
-    """Largest panel width in ``T``: one unit (the poles of ``sech`` at ``+-i pi/2`` limit the
+    """Largest panel width in ``T``: ``MAX_PANEL_WIDTH`` (the poles of ``sech`` at ``+-i pi/2`` limit the
     convergence of Gauss--Legendre), and at most ``PHASE_PER_PANEL`` radians of ``phi``
     (``|phi'(T)| = |sigma c1 sech T + alpha tanh T| <= |alpha| + |c1|``)."""
-    return 1.0 / np.maximum(1.0, (np.abs(alpha) + np.abs(c1)) / PHASE_PER_PANEL)
+    return MAX_PANEL_WIDTH / np.maximum(1.0, MAX_PANEL_WIDTH * (np.abs(alpha) + np.abs(c1)) / PHASE_PER_PANEL)
 
 
 def _panel_coefficients(integrand, lo, half, panels: int, extra=None):
@@ -329,7 +330,7 @@ def _numba_states(columns, t):
     n, m = columns.shape[0], t.size
     out = [np.empty((n, m)) for _ in range(5)]
     skipped = np.zeros(n, dtype=np.bool_)
-    _fast.grid_states(columns, t, PHASE_PER_PANEL, _NODES, _WEIGHTS, _ANTIDERIVATIVE_T, *out, skipped)
+    _fast.grid_states(columns, t, MAX_PANEL_WIDTH, PHASE_PER_PANEL, _NODES, _WEIGHTS, _ANTIDERIVATIVE_T, *out, skipped)
     return out, skipped
 
 
