@@ -24,6 +24,7 @@ costs one polynomial evaluation, not a fresh quadrature: the integrand is evalua
 from __future__ import annotations
 
 import functools
+import math
 
 import numpy as np
 
@@ -37,6 +38,7 @@ MAX_PANEL_WIDTH = 1.25  # in T: half-width 0.625 against the poles of sech at +-
 PHASE_PER_PANEL = 3.0  # radians of phi per panel at most (20 nodes resolve it to ~1e-15)
 _NODES, _WEIGHTS = np.polynomial.legendre.leggauss(GAUSS_ORDER)
 _HALF_PI = 0.5 * np.pi
+_EPS = float(np.finfo(np.float64).eps)
 
 
 def _antiderivative_matrix(nodes: np.ndarray, weights: np.ndarray) -> np.ndarray:
@@ -53,6 +55,8 @@ def _antiderivative_matrix(nodes: np.ndarray, weights: np.ndarray) -> np.ndarray
 
 _ANTIDERIVATIVE = _antiderivative_matrix(_NODES, _WEIGHTS)
 _ANTIDERIVATIVE_T = np.ascontiguousarray(_ANTIDERIVATIVE.T)
+# with a last column of row sums: the antiderivative at +1 (P_k(1) = 1)
+_ANTIDERIVATIVE_TOTAL = np.concatenate([_ANTIDERIVATIVE_T, _ANTIDERIVATIVE_T.sum(axis=1, keepdims=True)], axis=1)
 
 
 def _legendre_values(x: np.ndarray, degree: int) -> np.ndarray:
@@ -111,16 +115,19 @@ def _panel_coefficients(integrand, lo, half, panels: int, extra=None):
     """
     n, K = lo.shape[0], _NODES.size
     centres = lo[:, None] + half[:, None] * (2.0 * np.arange(panels) + 1.0)  # (n, P)
-    nodes = centres[:, :, None] + half[:, None, None] * _NODES  # (n, P, K)
+    nodes = np.empty((n, panels + (extra is not None), K))
+    np.add(centres[:, :, None], half[:, None, None] * _NODES, out=nodes[:, :panels])
     if extra is not None:
-        nodes = np.concatenate([nodes, extra[:, None, :]], axis=1)
+        nodes[:, panels] = extra
     values = integrand(nodes)  # (2, n, P [+ 1], K)
     extra_values = values[:, :, panels, :] if extra is not None else None
-    flat = values[:, :, :panels, :].reshape(-1, K) @ _ANTIDERIVATIVE_T  # (2 n P, K + 1)
-    coefficients = flat.reshape(2, n, panels, K + 1) * half[None, :, None, None]
-    totals = coefficients.sum(axis=3)  # the antiderivative at +1: P_k(1) = 1
+    # one product gives the antiderivative's coefficients and, in the last column, its value at +1
+    flat = values[:, :, :panels, :].reshape(-1, K) @ _ANTIDERIVATIVE_TOTAL  # (2 n P, K + 2)
+    flat = flat.reshape(2, n, panels, K + 2)
+    flat *= half[None, :, None, None]
+    coefficients = flat[..., :K + 1]
     starts = np.zeros((2, n, panels + 1))
-    np.cumsum(totals, axis=2, out=starts[:, :, 1:])
+    flat[..., K + 1].cumsum(axis=2, out=starts[:, :, 1:])
     return coefficients, starts, centres, extra_values
 
 
@@ -157,19 +164,28 @@ def _running_integral_general(integrand, T, tau):
 def uniform_grid(t) -> bool:
     """Whether ``t`` (sorted) is an equally spaced grid to rounding, containing ``t = 0`` in its span."""
     t = np.asarray(t, dtype=np.float64)
-    if t.ndim != 1 or t.size < 2 or not t[0] <= 0.0 <= t[-1]:
+    if t.ndim != 1 or t.size < 2:
         return False
-    ideal = t[0] + np.arange(t.size) * ((t[-1] - t[0]) / (t.size - 1))
-    return bool(np.max(np.abs(t - ideal)) <= 16.0 * np.finfo(np.float64).eps * max(-t[0], t[-1]))
+    first, last = float(t[0]), float(t[-1])
+    if not first <= 0.0 <= last:
+        return False
+    deviation = np.arange(t.size) * ((last - first) / (t.size - 1))
+    deviation += first - t
+    return float(np.abs(deviation, out=deviation).max()) <= 16.0 * _EPS * max(-first, last)
+
+
+def _clamp(x):
+    return np.minimum(np.maximum(x, -T_CUT), T_CUT)  # np.clip is several times slower on small arrays
 
 
 def _grid_layout(step_T, widths, intervals: int):
     """Shared panels of a uniform grid: ``group`` sample intervals per panel, or ``split`` panels per
-    interval, the finest any solution needs; ``None`` when the grid is too coarse (many empty panels)."""
+    interval, the finest any solution needs."""
     ratio = step_T / widths
-    split = int(np.max(np.ceil(ratio))) if np.any(ratio > 1.0) else 1
-    group = 1 if split > 1 else int(min(np.min(np.floor(1.0 / np.maximum(ratio, 1e-300))), intervals))
-    return max(group, 1), split
+    largest = float(ratio.max())
+    if largest > 1.0:
+        return 1, math.ceil(largest)
+    return max(min(math.floor(1.0 / max(largest, 1e-300)), intervals), 1), 1
 
 
 def _running_integral_grid(integrand, T0, step_T, tau, m: int, group: int, split: int):
@@ -183,7 +199,7 @@ def _running_integral_grid(integrand, T0, step_T, tau, m: int, group: int, split
     half = 0.5 * step_T * group / split
     # tau: the running integral at its panel's left edge plus one Gauss rule from that edge to tau,
     # whose nodes join the panels' in one evaluation of the integrand
-    index = np.clip(np.floor((tau - T0) / (2.0 * half)), 0, panels - 1).astype(np.int64)
+    index = np.minimum(np.maximum(np.floor((tau - T0) / (2.0 * half)), 0.0), panels - 1).astype(np.int64)
     edge = T0 + 2.0 * half * index
     part = 0.5 * (tau - edge)
     extra = (edge + part)[:, None] + part[:, None] * _NODES  # (n, K)
@@ -191,10 +207,11 @@ def _running_integral_grid(integrand, T0, step_T, tau, m: int, group: int, split
     if group == 1:
         at_samples = starts[:, :, ::split][:, :, :m]
     else:
-        K1 = _NODES.size + 1
-        inside = (coefficients.reshape(-1, K1) @ _group_basis_T(group)).reshape(2, n, panels, group)
-        inside += starts[:, :, :-1, None]
-        at_samples = np.concatenate([inside.reshape(2, n, -1), starts[:, :, -1:]], axis=2)[:, :, :m]
+        grid = np.empty((2, n, panels + 1, group))  # sample p * group + j at [p, j]; the last at [panels, 0]
+        np.matmul(coefficients, _group_basis_T(group), out=grid[:, :, :panels])
+        grid[:, :, :panels] += starts[:, :, :-1, None]
+        grid[:, :, panels, 0] = starts[:, :, -1]
+        at_samples = grid.reshape(2, n, -1)[:, :, :m]
     at_tau = starts[:, np.arange(n), index] + part * (extra_values @ _WEIGHTS)
     return at_samples - at_tau[:, :, None]
 
@@ -273,7 +290,7 @@ class _Integrand:
         self.sigma_c1, self.alpha = k3(sigma_c1), k3(alpha)
         self.offset = k3(offset_phi)  # the constant part of phi(s)
         self.line, self.beta, self.sigma_c2 = k3(line), k3(beta), k3(sigma_c2)
-        self.any_line = bool(np.any(line))
+        self.any_line = bool(line.any())
         self.widths = panel_widths(alpha[:, 0], sigma_c1[:, 0])
 
     def __call__(self, s):
@@ -297,11 +314,11 @@ def _grid_plan(A, tau0, t, widths):
     if not uniform_grid(t):
         return None
     m = t.shape[-1]
-    step_T = A * ((t[-1] - t[0]) / (m - 1))
-    group, split = _grid_layout(step_T, widths, m - 1)
-    first, last, tau_c = (np.clip(v, -T_CUT, T_CUT) for v in (A * t[0] + tau0, A * t[-1] + tau0, tau0))
-    span = np.maximum(last, tau_c) - np.minimum(first, tau_c)
-    general_panels = np.max(np.ceil(span / widths)) + 1.0
+    first, last = float(t[0]), float(t[-1])
+    group, split = _grid_layout(A * ((last - first) / (m - 1)), widths, m - 1)
+    tau_c = _clamp(tau0)
+    span = np.maximum(_clamp(A * last + tau0), tau_c) - np.minimum(_clamp(A * first + tau0), tau_c)
+    general_panels = math.ceil(float((span / widths).max())) + 1.0
     return (group, split) if (m - 1) * split / group <= 2.0 * general_panels + 8.0 else None
 
 
@@ -311,7 +328,7 @@ def _drift(integrand, A, tau0, T, t):
     if plan is not None:
         step_T = A * ((t[-1] - t[0]) / (t.shape[-1] - 1))
         return _running_integral_grid(integrand, T[:, 0], step_T, tau0, t.shape[-1], *plan).view(_Drift)
-    drift = _running_integral_general(integrand, np.clip(T, -T_CUT, T_CUT), np.clip(tau0, -T_CUT, T_CUT))
+    drift = _running_integral_general(integrand, _clamp(T), _clamp(tau0))
     drift = drift.view(_Drift)
     drift.clamped = True
     return drift
@@ -358,6 +375,14 @@ def uniform_positions(omega, v1, t, phi0, x0, y0):
     return phi0 + omega * t, x0 + factor * np.cos(mid), y0 + factor * np.sin(mid)
 
 
+@functools.lru_cache(maxsize=1)
+def numba_available() -> bool:
+    """Whether the optional extra ``[fast]`` (numba) is installed."""
+    import importlib.util
+
+    return importlib.util.find_spec("numba") is not None
+
+
 def exact_configuration(sol: ExplicitSolution, t, x0: float = 0.0, y0: float = 0.0):
     """``(phi, x, y)`` at the times ``t`` for any regime of the explicit solution."""
     if sol.regime == TRANSITION:
@@ -365,12 +390,15 @@ def exact_configuration(sol: ExplicitSolution, t, x0: float = 0.0, y0: float = 0
     return uniform_positions(sol.omega0, sol.v10, t, sol.phi0, x0, y0)
 
 
-def exact_state(sol: ExplicitSolution, t, x0: float = 0.0, y0: float = 0.0, engine: str = "numpy"):
+def exact_state(sol: ExplicitSolution, t, x0: float = 0.0, y0: float = 0.0, engine: str = "auto"):
     """``(omega, v1, phi, x, y)`` at the times ``t`` for any regime, sharing the work between them.
 
-    Equal to ``sol.omega(t), sol.v1(t), sol.phi(t)`` and :func:`exact_configuration` to rounding;
-    ``engine="numba"`` compiles the uniform-grid path (the optional extra ``[fast]``).
+    Equal to ``sol.omega(t), sol.v1(t), sol.phi(t)`` and :func:`exact_configuration` to rounding.
+    ``engine``: ``"numpy"``; ``"numba"``, the compiled uniform-grid path (the optional extra ``[fast]``;
+    compiled once, then cached on disk); ``"auto"``, numba when it is installed.
     """
+    if engine == "auto":
+        engine = "numba" if numba_available() else "numpy"
     t = np.asarray(t, dtype=np.float64)
     if sol.regime != TRANSITION:
         phi, x, y = uniform_positions(sol.omega0, sol.v10, t, sol.phi0, x0, y0)
