@@ -632,7 +632,7 @@ def _execute_dask(tasks: dict, scheduler: str):
         raise OptionalDependencyError("--scheduler needs Dask: pip install \"hydrosleigh[distributed]\" "
                                       "(dask[distributed])") from exc
     try:
-        client = Client(scheduler, timeout=30)
+        client = Client(scheduler, timeout=15)
     except (OSError, TimeoutError) as exc:
         raise HydrosleighError(f"--scheduler {scheduler}: cannot connect to a Dask scheduler ({exc})") from exc
     try:

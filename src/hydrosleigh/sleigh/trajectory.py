@@ -12,13 +12,23 @@ The integrand decays like ``e^{-|T|}``: beyond ``|T| = T_CUT`` C is frozen to ma
 keeps the evaluation finite and exact for ``|A t|`` up to 1e8 and beyond. For ``Z = 0`` (the classical
 sleigh, C at infinity) P itself is integrated and continued along the limit straight lines.
 
-The quadrature is composite Gauss--Legendre in ``T`` on equal panels no wider than one unit nor than one
-radian of change of ``phi``. On each panel the integrand's interpolating polynomial at the Gauss nodes
-is integrated exactly (its antiderivative in the Legendre basis), so the running integral at any sample
-costs one polynomial evaluation, not a fresh quadrature: the integrand is evaluated at
-``panels x GAUSS_ORDER`` nodes however many samples are asked for. The kernel
-:func:`transition_configuration_arrays` is vectorised over many solutions at once (it serves
-:mod:`hydrosleigh.batch`); a single trajectory is the batch of one.
+The quadrature is composite Gauss--Legendre (``GAUSS_ORDER`` = 20 nodes) in ``T`` on equal panels no
+wider than ``MAX_PANEL_WIDTH`` = 1.25 (the poles of ``sech`` at ``+-i pi/2``) nor than
+``PHASE_PER_PANEL`` = 3 radians of change of ``phi``. On each panel the integrand's interpolating
+polynomial at the nodes is integrated exactly (its antiderivative in the Legendre basis), so the running
+integral at any sample costs one polynomial evaluation, not a fresh quadrature: the integrand is evaluated
+at ``panels x GAUSS_ORDER`` nodes however many samples are asked for. On a uniform time grid spanning
+``t = 0`` the panel edges fall on the samples (a few sample intervals per panel, or a few panels per
+interval), so every sample has the same local coordinate and the evaluation is one small matrix product
+(:func:`_running_integral_grid`); other grids use clamped panels over the samples' span
+(:func:`_running_integral_general`). Position errors are ~1e-12 of the limit radius against DOP853 at
+``rtol=1e-13`` (``benchmarks/bench_exact.py``, ``tests/test_batch.py``).
+
+The kernel :func:`transition_state_arrays` is vectorised over many solutions at once (it serves
+:mod:`hydrosleigh.batch`); a single trajectory is the batch of one. :func:`exact_state` returns
+``omega, v1, phi, x, y`` together, ``tanh``, ``sech``, ``gd`` and ``log cosh`` sharing one exponential. The
+optional extra ``[fast]`` (numba) compiles the uniform-grid path (:mod:`hydrosleigh.sleigh._fast`);
+the NumPy code is the reference and the fallback.
 """
 
 from __future__ import annotations
@@ -148,7 +158,7 @@ def _running_integral_general(integrand, T, tau):
     """``int_{tau_i}^{T_ik} integrand_i(s) ds`` (two components, ``(2, n, m)``) for any samples.
 
     ``T`` ``(n, m)`` and ``tau`` ``(n,)`` are clamped to ``[-T_CUT, T_CUT]``; ``integrand`` maps nodes of
-    shape ``(n, P, K)`` to a pair of arrays of that shape and carries the attribute ``widths`` (``(n,)``
+    shape ``(n, P, K)`` to an array ``(2, n, P, K)`` of both components and carries ``widths`` (``(n,)``
     largest panel widths).
     """
     lo = np.minimum(np.min(T, axis=1), tau)
