@@ -223,7 +223,7 @@ def test_dask_local_cluster(files):
     sweep = sw.load_sweep(files / "grid.toml")
     sw.run_sweep(sweep, files / "local.csv", workers=1, progress=False)
     with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True,
-                                  dashboard_address=None) as cluster:
+                                  dashboard_address=":0") as cluster:
         sw.run_sweep(sweep, files / "dask.csv", scheduler=cluster.scheduler_address, progress=False)
     assert _rows(files / "dask.csv") == _rows(files / "local.csv")
 
