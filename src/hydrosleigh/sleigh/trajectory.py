@@ -237,24 +237,25 @@ def transition_state_arrays(A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0,
     (:func:`_running_integral_grid`), any other grid the clamped general one. ``engine="numba"`` runs the
     grid path compiled (:mod:`hydrosleigh.sleigh._fast`, the optional extra ``[fast]``).
     """
-    t = np.asarray(t, dtype=np.float64)
+    columns = np.array([A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0], dtype=np.float64)
+    return _state_from_columns(columns.reshape(13, -1), np.asarray(t, dtype=np.float64), engine)
+
+
+def _state_from_columns(columns: np.ndarray, t: np.ndarray, engine: str):
+    """:func:`transition_state_arrays` for the constants stacked as rows of ``columns`` ``(13, n)``."""
     if engine == "numba":
-        columns = np.array([A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0], dtype=np.float64).T
-        fast = _numba_states(np.ascontiguousarray(columns), t)
+        fast = _numba_states(np.ascontiguousarray(columns.T), t)
         if fast is not None:
             state, skipped = fast
             if np.any(skipped):
                 rows = np.flatnonzero(skipped)
-                rest = transition_state_arrays(*columns[rows].T, t, engine="numpy")
+                rest = _state_from_columns(columns[:, rows], t, "numpy")
                 for full, part in zip(state, rest, strict=True):
                     full[rows] = part
             return tuple(state)
     elif engine != "numpy":
         raise HydrosleighError(f"engine must be 'numpy' or 'numba', got {engine!r}")
-    A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0 = (
-        np.asarray(v, dtype=np.float64)[:, None]
-        for v in (A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0)
-    )
+    A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0 = columns[:, :, None]
     sigma_c1, sigma_c2 = sigma * c1, sigma * c2
     phase0 = sigma_c1 * gudermannian(tau0) + alpha * log_cosh(tau0)
     offset_phi = phi0 - phase0 - LOG2 * alpha  # phi = phi0 + Phi(T) - Phi(tau0), eq. (phi's)
@@ -361,10 +362,10 @@ def _numba_states(columns, t):
     return out, skipped
 
 
-def _solution_arrays(sol: ExplicitSolution, x0: float, y0: float):
+def _solution_columns(sol: ExplicitSolution, x0: float, y0: float) -> np.ndarray:
     inertia = sol.inertia
-    return [[v] for v in (sol.A, sol.tau0, sol.sigma, sol.alpha, sol.beta, sol.c1, sol.c2, inertia.Z,
-                          inertia.L1, inertia.D, sol.phi0, x0, y0)]
+    return np.array([[sol.A], [sol.tau0], [sol.sigma], [sol.alpha], [sol.beta], [sol.c1], [sol.c2], [inertia.Z],
+                     [inertia.L1], [inertia.D], [sol.phi0], [x0], [y0]], dtype=np.float64)
 
 
 def transition_positions(sol: ExplicitSolution, t, x0: float, y0: float):
@@ -387,10 +388,12 @@ def uniform_positions(omega, v1, t, phi0, x0, y0):
 
 @functools.lru_cache(maxsize=1)
 def numba_available() -> bool:
-    """Whether the optional extra ``[fast]`` (numba) is installed."""
-    import importlib.util
-
-    return importlib.util.find_spec("numba") is not None
+    """Whether the optional extra ``[fast]`` (numba) is installed and its kernel module imports."""
+    try:
+        from . import _fast  # noqa: F401
+    except ImportError:
+        return False
+    return True
 
 
 def exact_configuration(sol: ExplicitSolution, t, x0: float = 0.0, y0: float = 0.0):
@@ -413,5 +416,5 @@ def exact_state(sol: ExplicitSolution, t, x0: float = 0.0, y0: float = 0.0, engi
     if sol.regime != TRANSITION:
         phi, x, y = uniform_positions(sol.omega0, sol.v10, t, sol.phi0, x0, y0)
         return np.full(t.shape, sol.omega0), np.full(t.shape, sol.v10), phi, x, y
-    state = transition_state_arrays(*_solution_arrays(sol, x0, y0), t.reshape(-1), engine=engine)
+    state = _state_from_columns(_solution_columns(sol, x0, y0), t.reshape(-1), engine)
     return tuple(a[0].reshape(t.shape) for a in state)
