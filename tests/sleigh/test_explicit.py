@@ -159,7 +159,7 @@ def test_energy_is_conserved_and_field_satisfied(seed, omega0, v10, t):
     omega, v1 = sol.omega(t), sol.v1(t)
     assert np.isfinite(omega) and np.isfinite(v1) and np.isfinite(sol.phi(t))
     assert np.isclose(sleigh.energy(omega, v1), sol.energy, rtol=1e-12, atol=1e-300)
-    h = 1e-5 / max(sol.A, 1e-3)
+    h = 1e-4 / sol.A if sol.A > 0 else 1.0  # a fixed fraction of the time scale 1/A: rounding stays small
     d_omega = (sol.omega(t + h) - sol.omega(t - h)) / (2 * h)
     d_v1 = (sol.v1(t + h) - sol.v1(t - h)) / (2 * h)
     field = sleigh.reduced_rhs(omega, v1)
