@@ -236,3 +236,23 @@ def test_numba_trajectories_equal_numpy_path(t):
     for name in ("omega", "v1", "phi", "x", "y"):
         scale = max(1.0, float(np.max(np.abs(getattr(slow, name)))))
         np.testing.assert_allclose(getattr(fast, name), getattr(slow, name), rtol=0, atol=1e-12 * scale, err_msg=name)
+
+
+def test_mixed_panel_needs_run_in_bounded_groups(monkeypatch):
+    """One fast-turning sleigh (|alpha| + |c1| ~ 270) among ordinary ones: grouped by panel need, the batch
+    stays within the node budget and equals the single-case results."""
+    from hydrosleigh.sleigh import trajectory
+
+    monkeypatch.setattr(trajectory, "NODE_BUDGET", 1 << 16)
+    fast = hs.PlanarInertia(J=5.0, L1=0.02, L2=0.9, M=6.1, N=14.2, Z=0.02).matrix
+    inertias = np.array([_matrix(BASE)] * 40 + [fast] + [_matrix(CASES[5])] * 20)
+    omega0, v10 = np.full(61, 0.3), np.full(61, -1.0)
+    data = batch.asymptotics(inertias, omega0, v10, engine="numpy")
+    t = np.linspace(-5.0, 5.0, 101)
+    run = batch.trajectories(inertias, omega0, v10, t, engine="numpy")
+    for i in (0, 40, 60):
+        one = batch.asymptotics(inertias[i:i + 1], omega0[i:i + 1], v10[i:i + 1], engine="numpy")
+        for name in ("limit_center_x", "limit_center_y", "past_center_x"):
+            assert data[name][i] == pytest.approx(one[name][0], abs=1e-12)
+        single = hs.PlanarSleigh(hs.PlanarInertia.from_matrix(inertias[i])).trajectory(0.3, -1.0, t)
+        np.testing.assert_allclose(run.x[i], single.x, atol=1e-12)

@@ -70,7 +70,8 @@ def _rows(path):
 
 def test_grid_cases_and_results_match_single_case(files):
     sweep = sw.load_sweep(files / "grid.toml")
-    assert sweep.size == 24 and len(sweep.chunks()) == 5
+    assert sweep.size == 24 and sweep.chunk_count == 5
+    assert sweep.cases()[7] == pytest.approx((0.4, 0.0, 0.0)) and sweep.chunk(4) == (20, sweep.cases()[20:])
     summary = sw.run_sweep(sweep, files / "out.csv", workers=1, progress=False)
     assert summary.cases == 24 and not (files / "out.csv.parts").exists()
     rows = sw.read_table(files / "out.csv")

@@ -61,6 +61,8 @@ from __future__ import annotations
 
 import copy
 import csv
+import dataclasses
+import functools
 import hashlib
 import io
 import itertools
@@ -71,7 +73,7 @@ import os
 import re
 import shutil
 import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -84,6 +86,7 @@ from .scenario import Scenario, parse_toml, scenario_from_mapping
 DEFAULT_CHUNK_SIZE = 256
 DEFAULT_SETTLE_TOLERANCE = 1e-3
 MAX_CASES = 100_000_000
+IN_FLIGHT_PER_WORKER = 2  # chunks queued per worker: bounded memory for any sweep size
 _SWEEP_KEYS = {"mode", "samples", "seed", "chunk_size", "settle_tolerance", "parameters"}
 _SPEC_KEYS = {"values", "min", "max", "num", "log"}
 _PARAMETER = re.compile(r"^([A-Za-z_][A-Za-z0-9_]*)\.([A-Za-z_][A-Za-z0-9_]*)(?:\[(\d+)\])?$")
@@ -112,12 +115,16 @@ class Parameter:
             return np.geomspace(self.low, self.high, self.num).tolist()
         return np.linspace(self.low, self.high, self.num).tolist()
 
-    def draw(self, rng: np.random.Generator, size: int) -> list:
+    def draw(self, rng: np.random.Generator, size: int) -> np.ndarray:
+        """``size`` draws: indices into ``values``, or uniform (log-uniform) numbers in ``[min, max]``."""
         if self.values is not None:
-            return [self.values[i] for i in rng.integers(0, len(self.values), size)]
+            return rng.integers(0, len(self.values), size)
         if self.log:
-            return np.exp(rng.uniform(math.log(self.low), math.log(self.high), size)).tolist()
-        return rng.uniform(self.low, self.high, size).tolist()
+            return np.exp(rng.uniform(math.log(self.low), math.log(self.high), size))
+        return rng.uniform(self.low, self.high, size)
+
+    def pick(self, draws: np.ndarray, i: int):
+        return self.values[int(draws[i])] if self.values is not None else float(draws[i])
 
 
 @dataclass(frozen=True)
@@ -139,19 +146,39 @@ class Sweep:
     def size(self) -> int:
         if self.mode == "random":
             return self.samples
-        return math.prod(len(p.grid()) for p in self.parameters)
+        return math.prod(len(grid) for grid in self._grids)
+
+    @property
+    def chunk_count(self) -> int:
+        return -(-self.size // self.chunk_size)
+
+    @functools.cached_property
+    def _grids(self) -> list[list]:
+        return [p.grid() for p in self.parameters]
+
+    @functools.cached_property
+    def _draws(self) -> list[np.ndarray]:
+        rng = np.random.default_rng(self.seed)
+        return [p.draw(rng, self.samples) for p in self.parameters]
+
+    def case(self, i: int) -> tuple:
+        """The parameter values of case ``i`` (grid: mixed radix, the last parameter fastest)."""
+        if self.mode == "random":
+            return tuple(p.pick(d, i) for p, d in zip(self.parameters, self._draws, strict=True))
+        values = []
+        for grid in reversed(self._grids):
+            i, digit = divmod(i, len(grid))
+            values.append(grid[digit])
+        return tuple(reversed(values))
+
+    def chunk(self, k: int) -> tuple[int, list[tuple]]:
+        """``(first case index, cases)`` of chunk ``k``, computed on demand."""
+        start = k * self.chunk_size
+        return start, [self.case(i) for i in range(start, min(start + self.chunk_size, self.size))]
 
     def cases(self) -> list[tuple]:
-        if self.mode == "grid":
-            return list(itertools.product(*(p.grid() for p in self.parameters)))
-        rng = np.random.default_rng(self.seed)
-        columns = [p.draw(rng, self.samples) for p in self.parameters]
-        return list(zip(*columns, strict=True))
-
-    def chunks(self) -> list[tuple[int, list[tuple]]]:
-        """``(first case index, cases)`` of every chunk."""
-        cases = self.cases()
-        return [(start, cases[start:start + self.chunk_size]) for start in range(0, len(cases), self.chunk_size)]
+        """Every case, in order (for inspection; a run computes chunks on demand)."""
+        return [self.case(i) for i in range(self.size)]
 
 
 def load_sweep(path) -> Sweep:
@@ -200,7 +227,7 @@ def sweep_from_mapping(data: dict, source: str = "<sweep>", base_dir: Path | Non
     if sweep.size > MAX_CASES:
         raise err("sweep.parameters", f"the grid has {sweep.size} cases, more than {MAX_CASES}")
     first = _check_first_case(sweep)
-    sweep = Sweep(**{**sweep.__dict__, "with_initial": first.initial is not None})
+    sweep = dataclasses.replace(sweep, with_initial=first.initial is not None)
     return _with_fingerprint(sweep)
 
 
@@ -299,13 +326,13 @@ def _with_fingerprint(sweep: Sweep) -> Sweep:
          "settle_tolerance": sweep.settle_tolerance},
         sort_keys=True, default=str,
     )
-    return Sweep(**{**sweep.__dict__, "fingerprint": hashlib.sha256(description.encode()).hexdigest()})
+    return dataclasses.replace(sweep, fingerprint=hashlib.sha256(description.encode()).hexdigest())
 
 
 def _check_first_case(sweep: Sweep) -> Scenario:
     """Build case 0: unknown tables or keys and wrongly shaped values fail here, naming the field."""
     try:
-        mapping = case_mapping(sweep.base, sweep.parameters, sweep.cases()[0])
+        mapping = case_mapping(sweep.base, sweep.parameters, sweep.case(0))
         scenario = scenario_from_mapping(mapping, sweep.source)
     except ScenarioError as exc:
         if exc.source is None:
@@ -573,13 +600,13 @@ def run_sweep(sweep: Sweep, out, *, workers: int | None = None, scheduler: str |
         _pyarrow()
     if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int) or workers < 1):
         raise HydrosleighError(f"--workers must be a positive integer, got {workers!r}")
-    chunks = sweep.chunks()
-    parts = _Parts(out, sweep, len(chunks))
+    parts = _Parts(out, sweep, sweep.chunk_count)
     done = parts.done()
-    tasks = {i: _task(sweep, start, cases) for i, (start, cases) in enumerate(chunks) if i not in done}
-    bar = _progress_bar(progress, sweep.size, sum(len(chunks[i][1]) for i in done))
+    pending = [k for k in range(sweep.chunk_count) if k not in done]
+    resumed_cases = sum(len(range(k * sweep.chunk_size, min((k + 1) * sweep.chunk_size, sweep.size))) for k in done)
+    bar = _progress_bar(progress, sweep.size, resumed_cases)
     try:
-        for index, rows in _execute(tasks, workers, scheduler):
+        for index, rows in _execute(sweep, pending, workers, scheduler):
             parts.write(index, rows)
             bar.update(len(rows))
             if on_chunk is not None:
@@ -587,34 +614,43 @@ def run_sweep(sweep: Sweep, out, *, workers: int | None = None, scheduler: str |
     finally:
         bar.close()
     parts.assemble(out)
-    return SweepSummary(out=out, cases=sweep.size, chunks=len(chunks), resumed_chunks=len(done),
+    return SweepSummary(out=out, cases=sweep.size, chunks=sweep.chunk_count, resumed_chunks=len(done),
                         seconds=time.perf_counter() - started)
 
 
-def _task(sweep: Sweep, start: int, cases: list[tuple]) -> dict:
+def _task(sweep: Sweep, k: int) -> dict:
+    start, cases = sweep.chunk(k)
     return {"base": sweep.base, "parameters": sweep.parameters, "start": start, "cases": cases,
             "source": sweep.source, "settle_tolerance": sweep.settle_tolerance, "with_initial": sweep.with_initial}
 
 
-def _execute(tasks: dict, workers: int | None, scheduler: str | None):
-    """Yield ``(chunk index, rows)`` as chunks finish."""
-    if not tasks:
+def _execute(sweep: Sweep, pending: list[int], workers: int | None, scheduler: str | None):
+    """Yield ``(chunk index, rows)`` as chunks finish; at most a few chunks per worker are in flight."""
+    if not pending:
         return
     if scheduler is not None:
-        yield from _execute_dask(tasks, scheduler)
+        yield from _execute_dask(sweep, pending, scheduler)
         return
-    workers = workers or os.cpu_count() or 1
-    if workers == 1 or len(tasks) == 1:
-        for index, task in tasks.items():
-            yield index, evaluate_chunk(task)
+    workers = min(workers or os.cpu_count() or 1, len(pending))
+    if workers == 1:
+        for k in pending:
+            yield k, evaluate_chunk(_task(sweep, k))
         return
-    with ProcessPoolExecutor(max_workers=min(workers, len(tasks)), mp_context=_context()) as pool:
-        futures = {pool.submit(evaluate_chunk, task): index for index, task in tasks.items()}
+    queue = iter(pending)
+    with ProcessPoolExecutor(max_workers=workers, mp_context=_context()) as pool:
+        running = {}
         try:
-            for future in as_completed(futures):
-                yield futures[future], future.result()
+            for k in itertools.islice(queue, IN_FLIGHT_PER_WORKER * workers):
+                running[pool.submit(evaluate_chunk, _task(sweep, k))] = k
+            while running:
+                finished, _ = wait(running, return_when=FIRST_COMPLETED)
+                for future in finished:
+                    k = running.pop(future)
+                    for nxt in itertools.islice(queue, 1):
+                        running[pool.submit(evaluate_chunk, _task(sweep, nxt))] = nxt
+                    yield k, future.result()
         finally:
-            for future in futures:
+            for future in running:
                 future.cancel()
 
 
@@ -624,7 +660,7 @@ def _context():
     return multiprocessing.get_context("forkserver" if "forkserver" in methods else methods[0])
 
 
-def _execute_dask(tasks: dict, scheduler: str):
+def _execute_dask(sweep: Sweep, pending: list[int], scheduler: str):
     try:
         from dask.distributed import Client
         from dask.distributed import as_completed as dask_completed
@@ -636,11 +672,20 @@ def _execute_dask(tasks: dict, scheduler: str):
     except (OSError, TimeoutError) as exc:
         raise HydrosleighError(f"--scheduler {scheduler}: cannot connect to a Dask scheduler ({exc})") from exc
     try:
-        indices = list(tasks)
-        futures = client.map(evaluate_chunk, [tasks[i] for i in indices], pure=False)
-        position = {future.key: index for future, index in zip(futures, indices, strict=True)}
-        for future in dask_completed(futures):
-            yield position[future.key], future.result()
+        threads = max(sum(client.nthreads().values()), 1)
+        queue = iter(pending)
+        index = {}
+
+        def submit(k):
+            future = client.submit(evaluate_chunk, _task(sweep, k), pure=False)
+            index[future.key] = k
+            return future
+
+        stream = dask_completed([submit(k) for k in itertools.islice(queue, IN_FLIGHT_PER_WORKER * threads)])
+        for future in stream:
+            for k in itertools.islice(queue, 1):
+                stream.add(submit(k))
+            yield index.pop(future.key), future.result()
     finally:
         client.close()
 

@@ -46,6 +46,7 @@ T_CUT = 40.0  # sech(40) = 8.5e-18
 GAUSS_ORDER = 20
 MAX_PANEL_WIDTH = 1.25  # in T: half-width 0.625 against the poles of sech at +-i pi/2 (error ~5^-20)
 PHASE_PER_PANEL = 3.0  # radians of phi per panel at most (20 nodes resolve it to ~1e-15)
+NODE_BUDGET = 1 << 20  # integrand nodes evaluated at once (bounded memory for batches of any mix)
 _NODES, _WEIGHTS = np.polynomial.legendre.leggauss(GAUSS_ORDER)
 _HALF_PI = 0.5 * np.pi
 _EPS = float(np.finfo(np.float64).eps)
@@ -255,6 +256,14 @@ def _state_from_columns(columns: np.ndarray, t: np.ndarray, engine: str):
             return tuple(state)
     elif engine != "numpy":
         raise HydrosleighError(f"engine must be 'numpy' or 'numba', got {engine!r}")
+    groups = _memory_groups(columns, t)
+    if groups is not None:  # solutions of very different panel needs: bounded memory, group by group
+        state = [np.empty((columns.shape[1], t.shape[-1])) for _ in range(5)]
+        for rows in groups:
+            part = _state_from_columns(columns[:, rows], t if t.ndim == 1 else t[rows], "numpy")
+            for full, values in zip(state, part, strict=True):
+                full[rows] = values
+        return tuple(state)
     A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0 = columns[:, :, None]
     sigma_c1, sigma_c2 = sigma * c1, sigma * c2
     phase0 = sigma_c1 * gudermannian(tau0) + alpha * log_cosh(tau0)
@@ -317,6 +326,28 @@ class _Integrand:
 
 class _Drift(np.ndarray):
     clamped = False
+
+
+def _memory_groups(columns: np.ndarray, t: np.ndarray):
+    """Row groups, sorted by panel need, whose node arrays stay within ``NODE_BUDGET`` elements; ``None``
+    when all solutions fit together. A solution's need is its count of clamped panels."""
+    n = columns.shape[1]
+    if n == 1:
+        return None
+    A, tau0, sigma, alpha, c1 = columns[0], columns[1], columns[2], columns[3], columns[5]
+    low, high = (t.min(axis=-1), t.max(axis=-1)) if t.ndim == 2 else (t.min(), t.max())
+    tau_c = _clamp(tau0)
+    span = np.maximum(_clamp(A * high + tau0), tau_c) - np.minimum(_clamp(A * low + tau0), tau_c)
+    need = (np.ceil(span / panel_widths(alpha, sigma * c1)) + 2.0) * 2.0  # the grid path takes <= 2x + 8
+    if n * float(need.max()) * _NODES.size <= NODE_BUDGET:
+        return None
+    order = np.argsort(need, kind="stable")
+    groups, start = [], 0
+    for stop in range(1, n + 1):
+        if stop == n or (stop + 1 - start) * need[order[stop]] * _NODES.size > NODE_BUDGET:
+            groups.append(order[start:stop])
+            start = stop
+    return groups
 
 
 def _grid_plan(A, tau0, t, widths):
