@@ -256,3 +256,15 @@ def test_mixed_panel_needs_run_in_bounded_groups(monkeypatch):
             assert data[name][i] == pytest.approx(one[name][0], abs=1e-12)
         single = hs.PlanarSleigh(hs.PlanarInertia.from_matrix(inertias[i])).trajectory(0.3, -1.0, t)
         np.testing.assert_allclose(run.x[i], single.x, atol=1e-12)
+
+
+def test_numba_limit_centres_equal_numpy_path():
+    pytest.importorskip("numba", reason="numba (the [fast] extra) is not installed")
+    rows = _all_cases()
+    inertias = np.array([_matrix(c) for c, _, _ in rows])
+    omega0 = np.array([w for _, w, _ in rows])
+    v10 = np.array([v for _, _, v in rows])
+    fast = batch.asymptotics(inertias, omega0, v10, phi0=0.2, x0=-1.0, y0=0.5, engine="numba")
+    slow = batch.asymptotics(inertias, omega0, v10, phi0=0.2, x0=-1.0, y0=0.5, engine="numpy")
+    for name in batch.INITIAL_FIELDS[5:]:
+        np.testing.assert_allclose(fast[name], slow[name], rtol=1e-12, atol=1e-12, equal_nan=True, err_msg=name)

@@ -26,7 +26,12 @@ from ._validate import time_grid
 from .errors import HydrosleighError, InertiaError, OptionalDependencyError
 from .sleigh.explicit import ON_LINE_TOLERANCE
 from .sleigh.trajectory import (
+    GAUSS_NODES,
+    GAUSS_WEIGHTS,
+    MAX_PANEL_WIDTH,
+    PHASE_PER_PANEL,
     T_CUT,
+    numba_available,
     panel_widths,
     transition_configuration_arrays,
     transition_state_arrays,
@@ -328,7 +333,8 @@ def asymptotics(inertias, omega0=None, v10=None, phi0=0.0, x0=0.0, y0=0.0, *,
                time_shift=np.where(moving, -s["tau0"] / np.where(moving, s["A"], 1.0), 0.0))
     signed = moving & ~np.isnan(out["turning_angle"])
     out["turning_angle"] = np.where(signed, s["sigma"] * k["c1"] * np.pi, out["turning_angle"])
-    out.update(_limit_centers({**c, **k, **s, "phi0": phi0, "x0": x0, "y0": y0}, moving & (c["Z"] != 0.0)))
+    out.update(_limit_centers({**c, **k, **s, "phi0": phi0, "x0": x0, "y0": y0}, moving & (c["Z"] != 0.0),
+                              engine))
     return out
 
 
@@ -401,11 +407,12 @@ def _asymptotic_block(f: np.ndarray, out: dict) -> None:
         out["stability_rate"][out["has_invariant_measure"]] = np.nan
 
 
-def _limit_centers(p: dict, where: np.ndarray) -> dict[str, np.ndarray]:
+def _limit_centers(p: dict, where: np.ndarray, engine: str = "auto") -> dict[str, np.ndarray]:
     """Positions of C as ``T -> -inf`` and ``T -> +inf`` (past and future limit centres), NaN elsewhere.
 
     C is frozen to machine precision beyond ``|T| = T_CUT``; the samples are taken at
-    ``T = +-(T_CUT + 1)``.
+    ``T = +-(T_CUT + 1)`` (NumPy), or the drift of C is integrated to ``+-T_CUT`` (the numba kernel
+    :func:`hydrosleigh.sleigh._fast.limit_centres`, used unless ``engine="numpy"``).
     """
     n = p["Z"].shape[0]
     out = {name: np.full(n, np.nan) for name in INITIAL_FIELDS[5:]}
@@ -413,6 +420,16 @@ def _limit_centers(p: dict, where: np.ndarray) -> dict[str, np.ndarray]:
     if rows.size == 0:
         return out
     q = {name: value[rows] for name, value in p.items()}
+    names = ("A", "tau0", "sigma", "alpha", "beta", "c1", "c2", "Z", "L1", "D", "phi0", "x0", "y0")
+    if engine != "numpy" and numba_available():
+        from .sleigh import _fast
+
+        centres = np.empty((rows.size, 4))
+        _fast.limit_centres(np.ascontiguousarray(np.stack([q[name] for name in names], axis=1)),
+                            MAX_PANEL_WIDTH, PHASE_PER_PANEL, GAUSS_NODES, GAUSS_WEIGHTS, centres)
+        for k, name in enumerate(("past_center_x", "past_center_y", "limit_center_x", "limit_center_y")):
+            out[name][rows] = centres[:, k]
+        return out
     T_ends = np.array([-(T_CUT + 1.0), T_CUT + 1.0])
     t = (T_ends[None, :] - q["tau0"][:, None]) / q["A"][:, None]  # (r, 2), per case
     phi, x, y = transition_configuration_arrays(

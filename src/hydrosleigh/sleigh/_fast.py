@@ -174,3 +174,38 @@ def grid_states(params, t, max_width, phase_per_panel, nodes, weights, antideriv
             s, c = math.sin(phi[i, k]), math.cos(phi[i, k])
             x[i, k] = scale * (x[i, k] - tau_x) + offset * s + x_const
             y[i, k] = scale * (y[i, k] - tau_y) - offset * c + y_const
+
+
+@numba.njit(cache=True, nogil=True)
+def limit_centres(params, max_width, phase_per_panel, nodes, weights, out):
+    """The point C as ``T -> -inf`` and ``+inf`` for transition solutions with ``Z != 0``: ``out`` ``(n, 4)``
+    gets ``past_x, past_y, future_x, future_y``. ``params`` as for :func:`grid_states`.
+
+    ``C(+-inf) = C(0) + (sigma sqrt(D) / Z) int_{tau0}^{+-T_CUT} sech s (cos phi, sin phi) ds`` (C is frozen to
+    machine precision beyond ``T_CUT``), composite Gauss--Legendre on equal panels as in the NumPy path.
+    """
+    K = nodes.size
+    for i in range(params.shape[0]):
+        tau0, sigma, alpha, c1 = params[i, 1], params[i, 2], params[i, 3], params[i, 5]
+        Z, L1, D, phi0, x0, y0 = params[i, 7], params[i, 8], params[i, 9], params[i, 10], params[i, 11], params[i, 12]
+        sigma_c1 = sigma * c1
+        width = max_width / max(1.0, max_width * (abs(alpha) + abs(sigma_c1)) / phase_per_panel)
+        gd0 = 2.0 * math.atan(math.tanh(0.5 * tau0))
+        log_cosh0 = abs(tau0) + math.log1p(math.exp(-2.0 * abs(tau0))) - LOG2
+        offset_phi = phi0 - (sigma_c1 * gd0 + alpha * log_cosh0) - LOG2 * alpha
+        offset = -L1 / Z
+        scale = sigma * math.sqrt(D) / Z
+        start = min(max(tau0, -T_CUT), T_CUT)
+        for side in range(2):
+            end = -T_CUT if side == 0 else T_CUT
+            panels = max(int(math.ceil(abs(end - start) / width)), 1)
+            half = 0.5 * (end - start) / panels
+            sx, sy = 0.0, 0.0
+            for p in range(panels):
+                centre = start + half * (2.0 * p + 1.0)
+                for j in range(K):
+                    angle, sech, tanh = _terms(centre + half * nodes[j], sigma_c1, alpha, offset_phi)
+                    sx += weights[j] * sech * math.cos(angle)
+                    sy += weights[j] * sech * math.sin(angle)
+            out[i, 2 * side] = x0 - offset * math.sin(phi0) + scale * half * sx
+            out[i, 2 * side + 1] = y0 + offset * math.cos(phi0) + scale * half * sy

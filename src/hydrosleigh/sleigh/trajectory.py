@@ -48,6 +48,7 @@ MAX_PANEL_WIDTH = 1.25  # in T: half-width 0.625 against the poles of sech at +-
 PHASE_PER_PANEL = 3.0  # radians of phi per panel at most (20 nodes resolve it to ~1e-15)
 NODE_BUDGET = 1 << 20  # integrand nodes evaluated at once (bounded memory for batches of any mix)
 _NODES, _WEIGHTS = np.polynomial.legendre.leggauss(GAUSS_ORDER)
+GAUSS_NODES, GAUSS_WEIGHTS = _NODES, _WEIGHTS
 _HALF_PI = 0.5 * np.pi
 _EPS = float(np.finfo(np.float64).eps)
 
