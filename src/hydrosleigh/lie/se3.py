@@ -12,6 +12,14 @@ import numpy as np
 DIM = 6
 
 
+def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``a x b`` over the last axis; a plain formula, several times faster than ``np.cross`` on small arrays
+    (the vector field of the EPS engine calls it three times per evaluation)."""
+    a1, a2, a3 = a[..., 0], a[..., 1], a[..., 2]
+    b1, b2, b3 = b[..., 0], b[..., 1], b[..., 2]
+    return np.stack([a2 * b3 - a3 * b2, a3 * b1 - a1 * b3, a1 * b2 - a2 * b1], axis=-1)
+
+
 def skew(w: np.ndarray) -> np.ndarray:
     """The 3x3 skew matrix with ``skew(w) @ u == cross(w, u)``."""
     w = np.asarray(w, dtype=np.float64)
@@ -47,7 +55,7 @@ def bracket(xi: np.ndarray, eta: np.ndarray) -> np.ndarray:
     eta = np.asarray(eta, dtype=np.float64)
     w, v = xi[..., :3], xi[..., 3:]
     e, u = eta[..., :3], eta[..., 3:]
-    return np.concatenate([np.cross(w, e), np.cross(w, u) - np.cross(e, v)], axis=-1)
+    return np.concatenate([cross(w, e), cross(w, u) - cross(e, v)], axis=-1)
 
 
 def ad(xi: np.ndarray) -> np.ndarray:
@@ -66,7 +74,7 @@ def ad_star(xi: np.ndarray, mu: np.ndarray) -> np.ndarray:
     mu = np.asarray(mu, dtype=np.float64)
     w, v = xi[..., :3], xi[..., 3:]
     k, p = mu[..., :3], mu[..., 3:]
-    return np.concatenate([np.cross(k, w) + np.cross(p, v), np.cross(p, w)], axis=-1)
+    return np.concatenate([cross(k, w) + cross(p, v), cross(p, w)], axis=-1)
 
 
 def trace_form(xi: np.ndarray) -> float:
