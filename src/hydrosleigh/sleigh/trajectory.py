@@ -13,7 +13,7 @@ keeps the evaluation finite and exact for ``|A t|`` up to 1e8 and beyond. For ``
 sleigh, C at infinity) P itself is integrated and continued along the limit straight lines.
 
 The quadrature is composite Gauss--Legendre (``GAUSS_ORDER`` = 20 nodes) in ``T`` on equal panels no
-wider than ``MAX_PANEL_WIDTH`` = 1.25 (the poles of ``sech`` at ``+-i pi/2``) nor than
+wider than ``MAX_PANEL_WIDTH`` = 1.5 (the poles of ``sech`` at ``+-i pi/2``) nor than
 ``PHASE_PER_PANEL`` = 3 radians of change of ``phi``. On each panel the integrand's interpolating
 polynomial at the nodes is integrated exactly (its antiderivative in the Legendre basis), so the running
 integral at any sample costs one polynomial evaluation, not a fresh quadrature: the integrand is evaluated
@@ -44,7 +44,7 @@ from .special import LOG2, gudermannian, log_cosh
 
 T_CUT = 40.0  # sech(40) = 8.5e-18
 GAUSS_ORDER = 20
-MAX_PANEL_WIDTH = 1.25  # in T: half-width 0.625 against the poles of sech at +-i pi/2 (error ~5^-20)
+MAX_PANEL_WIDTH = 1.5  # in T: half-width 0.75 against the poles of sech at +-i pi/2 (error ~4.4^-20)
 PHASE_PER_PANEL = 3.0  # radians of phi per panel at most (20 nodes resolve it to ~1e-15)
 NODE_BUDGET = 1 << 20  # integrand nodes evaluated at once (bounded memory for batches of any mix)
 _NODES, _WEIGHTS = np.polynomial.legendre.leggauss(GAUSS_ORDER)
