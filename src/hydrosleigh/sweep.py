@@ -404,8 +404,10 @@ def _parameter_columns(parameters, values) -> dict:
 def _fill_results(rows: list[dict], scenarios: list, tolerance: float, with_initial: bool) -> None:
     names = batch.ASYMPTOTIC_FIELDS + (batch.INITIAL_FIELDS + MEASURES if with_initial else ())
     good = [i for i, s in enumerate(scenarios) if s is not None and (s.initial is not None or not with_initial)]
+    valid = np.zeros(len(rows), dtype=bool)
+    valid[good] = True
     for i, row in enumerate(rows):
-        if i not in good and not row["error"]:
+        if not valid[i] and not row["error"]:
             row["error"] = "no [initial] table in this case while case 0 has one"
     results = {name: np.full(len(rows), np.nan) for name in names}
     if good:
@@ -421,10 +423,23 @@ def _fill_results(rows: list[dict], scenarios: list, tolerance: float, with_init
         if with_initial:
             _measures(results, good, [scenarios[i].times for i in good], inertias, kwargs, data, tolerance)
     for name in names:
-        for i, row in enumerate(rows):
-            row[name] = _cell(name, results[name][i], i in good)
+        for row, value in zip(rows, _column(name, results[name], valid), strict=True):
+            row[name] = value
     for row in rows:
         row["error"] = row.pop("error")  # last column
+
+
+def _column(name: str, values: np.ndarray, valid: np.ndarray) -> list:
+    """Table cells of one result column: names for ``regime``, bools, ints for codes; NaN where invalid."""
+    if name == "regime":
+        cells = [batch.REGIMES[int(v)] if ok else math.nan for v, ok in zip(values, valid, strict=True)]
+    elif name == "has_invariant_measure":
+        cells = [bool(v) if ok else math.nan for v, ok in zip(values, valid, strict=True)]
+    elif name in ("limit_rotation", "past_rotation", "sigma"):
+        cells = [int(v) if ok else math.nan for v, ok in zip(values, valid, strict=True)]
+    else:
+        cells = np.where(valid, values, np.nan).tolist()
+    return cells
 
 
 def _measures(results, good, grids, inertias, initial, data, tolerance) -> None:
@@ -452,18 +467,6 @@ def _settle_times(run, data, k, t, tolerance, largest) -> np.ndarray:
     settled = np.where(unsettled[:, -1], np.nan, settled)
     on_line = (run.regime == batch.EQUILIBRIUM) & (data["Z"][k] != 0.0)
     return np.where(on_line, t[0], settled)
-
-
-def _cell(name: str, value, valid: bool):
-    if not valid:
-        return math.nan
-    if name == "regime":
-        return batch.REGIMES[int(value)]
-    if name == "has_invariant_measure":
-        return bool(value)
-    if name in ("limit_rotation", "past_rotation", "sigma"):
-        return int(value)
-    return float(value)
 
 
 # -- writing ----------------------------------------------------------------------------------------
