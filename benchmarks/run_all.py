@@ -51,10 +51,14 @@ def _seconds(value: float) -> str:
     return f"{1e6 * value:.0f} us"
 
 
+def _ratio(value: float) -> str:
+    return f"{value:.0f}x" if value >= 10.0 else f"{value:.2g}x"
+
+
 def print_table(rows: list[dict]) -> None:
     header = ["benchmark", "measured", "time", "baseline", "baseline time", "ratio", "target", "accuracy / note"]
     body = [[r["benchmark"], r["measured"], _seconds(r["seconds"]), r["baseline"], _seconds(r["baseline_seconds"]),
-             f"{r['ratio']:.0f}x", r["target"], "; ".join(x for x in (r.get("accuracy"), r.get("note")) if x)]
+             _ratio(r['ratio']), r["target"], "; ".join(x for x in (r.get("accuracy"), r.get("note")) if x)]
             for r in rows]
     print("| " + " | ".join(header) + " |")
     print("|" + "|".join("---" for _ in header) + "|")
