@@ -100,12 +100,14 @@ def _heading_terms(s, sigma_c1, alpha, offset, with_tanh: bool):
     e = np.exp(-a)
     e2 = e * e
     one_plus = 1.0 + e2
-    sign = np.sign(s)
-    angle = (sign * (_HALF_PI - 2.0 * np.arctan(e))) * sigma_c1
-    angle += (a + np.log1p(e2)) * alpha
+    angle = np.copysign(_HALF_PI - 2.0 * np.arctan(e), s)  # gd(s); copysign(0, s) = +-0 at s = 0
+    angle *= sigma_c1
+    a += np.log1p(e2)
+    a *= alpha
+    angle += a
     angle += offset
     sech = 2.0 * e / one_plus
-    tanh = sign * (1.0 - e2) / one_plus if with_tanh else None
+    tanh = np.copysign((1.0 - e2) / one_plus, s) if with_tanh else None
     return angle, sech, tanh
 
 
@@ -270,9 +272,12 @@ def _state_from_columns(columns: np.ndarray, t: np.ndarray, engine: str):
     phase0 = sigma_c1 * gudermannian(tau0) + alpha * log_cosh(tau0)
     offset_phi = phi0 - phase0 - LOG2 * alpha  # phi = phi0 + Phi(T) - Phi(tau0), eq. (phi's)
     line = Z == 0.0
-    safe_Z = np.where(line, 1.0, Z)
-    offset = np.where(line, 0.0, -L1 / safe_Z)  # body y-coordinate of C
-    scale = np.where(line, 1.0, sigma * np.sqrt(D) / safe_Z)
+    if line.any():
+        safe_Z = np.where(line, 1.0, Z)
+        offset = np.where(line, 0.0, -L1 / safe_Z)  # body y-coordinate of C
+        scale = np.where(line, 1.0, sigma * np.sqrt(D) / safe_Z)
+    else:
+        offset, scale = -L1 / Z, sigma * np.sqrt(D) / Z
     x_const, y_const = x0 - offset * np.sin(phi0), y0 + offset * np.cos(phi0)
     T = A * t + tau0  # (n, m)
     phi, sech, tanh = _heading_terms(T, sigma_c1, alpha, offset_phi, True)
