@@ -268,3 +268,27 @@ def test_numba_limit_centres_equal_numpy_path():
     slow = batch.asymptotics(inertias, omega0, v10, phi0=0.2, x0=-1.0, y0=0.5, engine="numpy")
     for name in batch.INITIAL_FIELDS[5:]:
         np.testing.assert_allclose(fast[name], slow[name], rtol=1e-12, atol=1e-12, equal_nan=True, err_msg=name)
+
+
+def test_without_numba(monkeypatch):
+    """engine='numba' names the missing extra; 'auto' falls back to NumPy."""
+    import sys
+
+    from hydrosleigh.errors import OptionalDependencyError
+    from hydrosleigh.sleigh import trajectory
+
+    monkeypatch.setitem(sys.modules, "hydrosleigh._batch_numba", None)
+    monkeypatch.setitem(sys.modules, "hydrosleigh.sleigh._fast", None)
+    trajectory.numba_available.cache_clear()
+    try:
+        inertias = np.array([_matrix(BASE)] * 3)
+        with pytest.raises(OptionalDependencyError, match=r"hydrosleigh\[fast\]"):
+            batch.asymptotics(inertias, engine="numba")
+        with pytest.raises(OptionalDependencyError, match=r"hydrosleigh\[fast\]"):
+            batch.trajectories(inertias, 0.3, -1.0, np.linspace(-1.0, 1.0, 5), engine="numba")
+        assert not trajectory.numba_available()
+        auto = batch.trajectories(inertias, 0.3, -1.0, np.linspace(-1.0, 1.0, 5))
+        np.testing.assert_allclose(auto.x[0], hs.PlanarSleigh(hs.PlanarInertia(**BASE)).trajectory(
+            0.3, -1.0, np.linspace(-1.0, 1.0, 5)).x, atol=1e-12)
+    finally:
+        trajectory.numba_available.cache_clear()

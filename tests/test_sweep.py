@@ -289,3 +289,9 @@ def test_bad_sweep_files_name_the_field(tmp_path, text, field, words):
 def test_bad_output_name(files):
     with pytest.raises(HydrosleighError, match=r"\.csv or \.parquet"):
         sw.run_sweep(sw.load_sweep(files / "grid.toml"), files / "out.txt", workers=1, progress=False)
+
+
+def test_parquet_without_pyarrow(files, monkeypatch):
+    monkeypatch.setitem(sys.modules, "pyarrow", None)
+    with pytest.raises(OptionalDependencyError, match="pyarrow"):
+        sw.run_sweep(sw.load_sweep(files / "grid.toml"), files / "out.parquet", workers=1, progress=False)
