@@ -274,11 +274,14 @@ def test_without_numba(monkeypatch):
     """engine='numba' names the missing extra; 'auto' falls back to NumPy."""
     import sys
 
+    import hydrosleigh.sleigh
     from hydrosleigh.errors import OptionalDependencyError
     from hydrosleigh.sleigh import trajectory
 
     monkeypatch.setitem(sys.modules, "hydrosleigh._batch_numba", None)
     monkeypatch.setitem(sys.modules, "hydrosleigh.sleigh._fast", None)
+    monkeypatch.delattr(hs, "_batch_numba", raising=False)  # "from . import x" looks at the package first
+    monkeypatch.delattr(hydrosleigh.sleigh, "_fast", raising=False)
     trajectory.numba_available.cache_clear()
     try:
         inertias = np.array([_matrix(BASE)] * 3)
