@@ -14,6 +14,12 @@ Tensors are ``(n, 3, 3)`` arrays in the layout of DESIGN.md, ``[[J, -L2, L1], [-
 validated once per call (finite, symmetric, positive definite by the criterion of
 :class:`~hydrosleigh.PlanarInertia`); an error names the offending index. The generic 3D engine in batch
 is :mod:`hydrosleigh.batch_eps`.
+
+Both functions take ``engine="auto" | "numpy" | "numba"``: the NumPy code (cache-sized blocks for the
+asymptotic data; solutions grouped by panel need, under a node budget, for the trajectories) is the
+reference; the optional extra ``[fast]`` (numba) compiles the same formulas
+(:mod:`hydrosleigh._batch_numba`, :mod:`hydrosleigh.sleigh._fast`), used by ``"auto"`` for batches of at
+least :data:`NUMBA_THRESHOLD` records or samples when numba is installed.
 """
 
 from __future__ import annotations
