@@ -268,17 +268,8 @@ def _state_from_columns(columns: np.ndarray, t: np.ndarray, engine: str):
                 full[rows] = values
         return tuple(state)
     A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0 = columns[:, :, None]
-    sigma_c1, sigma_c2 = sigma * c1, sigma * c2
-    phase0 = sigma_c1 * gudermannian(tau0) + alpha * log_cosh(tau0)
-    offset_phi = phi0 - phase0 - LOG2 * alpha  # phi = phi0 + Phi(T) - Phi(tau0), eq. (phi's)
+    sigma_c1, sigma_c2, offset_phi, offset, scale, x_const, y_const = _derived_constants(columns)[:, :, None]
     line = Z == 0.0
-    if line.any():
-        safe_Z = np.where(line, 1.0, Z)
-        offset = np.where(line, 0.0, -L1 / safe_Z)  # body y-coordinate of C
-        scale = np.where(line, 1.0, sigma * np.sqrt(D) / safe_Z)
-    else:
-        offset, scale = -L1 / Z, sigma * np.sqrt(D) / Z
-    x_const, y_const = x0 - offset * np.sin(phi0), y0 + offset * np.cos(phi0)
     T = A * t + tau0  # (n, m)
     phi, sech, tanh = _heading_terms(T, sigma_c1, alpha, offset_phi, True)
     omega = A * (alpha * tanh + sigma_c1 * sech)
@@ -332,6 +323,36 @@ class _Integrand:
 
 class _Drift(np.ndarray):
     clamped = False
+
+
+def _derived_constants(columns: np.ndarray) -> np.ndarray:
+    """``sigma c1, sigma c2``, the constant of ``phi`` (``phi = Phi(T) + offset_phi``, eq. phi's), the body
+    coordinate ``offset = -L1/Z`` of C and ``scale = sigma sqrt(D) / Z`` (0 and 1 for ``Z = 0``: P is
+    integrated), and ``x_const, y_const`` (``P = x_const + scale drift + offset (sin phi, -cos phi)``),
+    stacked ``(7, n)``. One solution is done in floats: a dozen NumPy calls on 1-element arrays would cost
+    more than its whole quadrature's bookkeeping."""
+    if columns.shape[1] == 1:
+        return np.array(_derived_scalars(*columns[:, 0].tolist()), dtype=np.float64).reshape(7, 1)
+    _A, tau0, sigma, alpha, _beta, c1, c2, Z, L1, D, phi0, x0, y0 = columns
+    sigma_c1 = sigma * c1
+    offset_phi = phi0 - (sigma_c1 * gudermannian(tau0) + alpha * log_cosh(tau0)) - LOG2 * alpha
+    line = Z == 0.0
+    safe_Z = np.where(line, 1.0, Z)
+    offset = np.where(line, 0.0, -L1 / safe_Z)
+    scale = np.where(line, 1.0, sigma * np.sqrt(D) / safe_Z)
+    return np.stack([sigma_c1, sigma * c2, offset_phi, offset, scale, x0 - offset * np.sin(phi0),
+                     y0 + offset * np.cos(phi0)])
+
+
+def _derived_scalars(_A, tau0, sigma, alpha, _beta, c1, c2, Z, L1, D, phi0, x0, y0):
+    """:func:`_derived_constants` of one solution, in floats (the same formulas)."""
+    sigma_c1 = sigma * c1
+    gd0 = 2.0 * math.atan(math.tanh(0.5 * tau0))  # special.gudermannian, special.log_cosh
+    log_cosh0 = abs(tau0) + math.log1p(math.exp(-2.0 * abs(tau0))) - LOG2
+    offset_phi = phi0 - (sigma_c1 * gd0 + alpha * log_cosh0) - LOG2 * alpha
+    offset, scale = (0.0, 1.0) if Z == 0.0 else (-L1 / Z, sigma * math.sqrt(D) / Z)
+    return (sigma_c1, sigma * c2, offset_phi, offset, scale, x0 - offset * math.sin(phi0),
+            y0 + offset * math.cos(phi0))
 
 
 def _memory_groups(columns: np.ndarray, t: np.ndarray):
