@@ -24,6 +24,7 @@ least :data:`NUMBA_THRESHOLD` records or samples when numba is installed.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -74,22 +75,37 @@ def _check_block(f: np.ndarray, start: int) -> None:
     """Validate rows ``f`` ``(b, 9)`` (flattened tensors, global index ``start + row``).
 
     Finite; symmetric to ``1e-10`` of the largest entry; positive definite with
-    ``lambda_min > 1e-10 lambda_max`` as :meth:`PlanarInertia.from_matrix` requires. The Sylvester test
-    (``J > 0``, ``D > 0``, ``det = N D - E > 0``, using ``lambda_min / lambda_max >= det / trace^3``)
-    clears the well-conditioned rows; eigenvalues are computed only for the doubtful ones.
+    ``lambda_min > 1e-10 lambda_max`` as :meth:`PlanarInertia.from_matrix` requires (see
+    :func:`_check_entries`, :func:`_check_definite`).
     """
-    if not np.isfinite(f).all():
-        _reject(~np.isfinite(f).all(axis=1), start, "inertias[{}] must be finite")
-    asymmetry = np.maximum(np.maximum(np.abs(f[:, 1] - f[:, 3]), np.abs(f[:, 2] - f[:, 6])), np.abs(f[:, 5] - f[:, 7]))
-    if asymmetry.any():
-        scale = np.abs(f).max(axis=1)
-        _reject(asymmetry > _SPD_RTOL * np.maximum(scale, np.finfo(float).tiny), start, "inertias[{}] is not symmetric")
+    _check_entries(f, start)
     J, M, N = f[:, 0], f[:, 4], f[:, 8]
     L2, L1, Z = -0.5 * (f[:, 1] + f[:, 3]), 0.5 * (f[:, 2] + f[:, 6]), 0.5 * (f[:, 5] + f[:, 7])
     D = M * J - L2**2
-    det = N * D - (J * Z**2 + 2.0 * L1 * L2 * Z + M * L1**2)
+    _check_definite(f, start, J, M, N, D, J * Z**2 + 2.0 * L1 * L2 * Z + M * L1**2)
+
+
+_LOWER, _UPPER = [3, 6, 7], [1, 2, 5]  # flat indices of the entries below and above the diagonal
+
+
+def _check_entries(f: np.ndarray, start: int) -> None:
+    """Finite, and symmetric to ``1e-10`` of the row's largest entry (exactly symmetric rows pass at once)."""
+    if not math.isfinite(float(f.sum())):  # a NaN or an infinity (or an overflowing sum): find the row
+        _reject(~np.isfinite(f).all(axis=1), start, "inertias[{}] must be finite")
+    lower, upper = f[:, _LOWER], f[:, _UPPER]
+    if np.array_equal(lower, upper):
+        return
+    asymmetry = np.abs(lower - upper).max(axis=1)
+    scale = np.abs(f).max(axis=1)
+    _reject(asymmetry > _SPD_RTOL * np.maximum(scale, np.finfo(float).tiny), start, "inertias[{}] is not symmetric")
+
+
+def _check_definite(f, start, J, M, N, D, E) -> None:
+    """Positive definite as :meth:`PlanarInertia.from_matrix` requires. The Sylvester test (``J > 0``,
+    ``D > 0``, ``det = N D - E > 0``, with ``lambda_min / lambda_max >= det / trace^3``) clears the
+    well-conditioned rows; eigenvalues are computed only for the doubtful ones."""
     trace = J + M + N
-    clear = (J > 0.0) & (D > 0.0) & (det > 1e3 * _SPD_RTOL * trace**3)
+    clear = (J > 0.0) & (D > 0.0) & (N * D - E > (1e3 * _SPD_RTOL) * (trace * trace * trace))
     if clear.all():
         return
     doubtful = np.flatnonzero(~clear)
@@ -324,8 +340,10 @@ def asymptotics(inertias, omega0=None, v10=None, phi0=0.0, x0=0.0, y0=0.0, *,
                 _check_block(f[block], block.start)
     else:
         for block in _blocks(n):
-            _check_block(f[block], block.start)
-            _asymptotic_block(f[block], {name: value[block] for name, value in out.items()})
+            _check_entries(f[block], block.start)
+            view = {name: value[block] for name, value in out.items()}
+            _asymptotic_block(f[block], view)
+            _check_definite(f[block], block.start, *(view[name] for name in ("J", "M", "N", "D", "E")))
     c = k = out
     if (omega0 is None) != (v10 is None):
         raise HydrosleighError("asymptotics: give both omega0 and v10, or neither")
@@ -392,10 +410,20 @@ def _asymptotic_block(f: np.ndarray, out: dict) -> None:
         np.divide(root_d * (L1 * L2 + Z * J), E, out=out["c2"])
         np.divide(-L1, Z, out=out["center_point_y"])
         np.abs(out["center_point_y"], out=out["radius"])
-        m = np.expm1(-np.pi * np.abs(alpha))
+        size = np.abs(alpha)
+        m = np.expm1(-np.pi * size)
         sine = np.sin(0.5 * np.pi * c1)
-        ratio = (m * m + 4.0 * (1.0 + m) * (sine * sine)) / (-m * (2.0 + m))
-        np.sqrt(2.0 * np.pi * D / Z**2 * (np.abs(alpha) * ratio) / (c1**2 + alpha**2), out=out["center_distance"])
+        sine *= sine
+        sine *= 4.0 * (1.0 + m)
+        sine += m * m
+        denominator = 2.0 + m
+        denominator *= -m
+        sine /= denominator  # the ratio (cosh - cos) / sinh
+        size *= sine
+        distance = out["center_distance"]
+        np.multiply(2.0 * np.pi * D / Z**2, size, out=distance)
+        distance /= c1**2 + alpha**2
+        np.sqrt(distance, out=distance)
         np.divide(E, D, out=out["stability_rate"])
     out["center_point_x"].fill(0.0)
     np.negative(np.sign(Z), out=out["limit_rotation"], casting="unsafe")  # lim omega = A alpha, alpha = -DZ/E
