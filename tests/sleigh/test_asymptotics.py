@@ -166,3 +166,18 @@ def test_balanced_elliptic_sleigh_prediction():
 def test_invariant_measure_flag():
     assert PlanarSleigh(PlanarInertia(J=3, L1=0, L2=0.4, M=2, N=2.5, Z=0)).asymptotics().has_invariant_measure
     assert not PlanarSleigh(PlanarInertia(J=3, L1=0.1, L2=0.4, M=2, N=2.5, Z=0)).asymptotics().has_invariant_measure
+
+
+@pytest.mark.parametrize("side", [1.0, -1.0])
+def test_limit_centres_for_data_near_the_line_of_equilibria(side):
+    """Data 1e-7 off the line (|tau0| ~ 16): both limit centres match the exact positions of C taken far
+    past the transition, |T| = 1e3 (1e-9)."""
+    sleigh = PlanarSleigh(PlanarInertia(J=5.0, L1=1.5, L2=0.9, M=6.1, N=14.2, Z=4.4))
+    omega0, v10 = sleigh.equilibrium_line(side * 0.7)
+    omega0 += 1e-7
+    sol = sleigh.solution(omega0, v10)
+    assert abs(sol.tau0) > 10
+    a = sleigh.asymptotics(omega0, v10)
+    t = (np.array([-1e3, 1e3]) - sol.tau0) / sol.A
+    c = point_c(sleigh, sleigh.trajectory(omega0, v10, t))
+    assert np.allclose(np.array(a.limit_centers), c, atol=1e-9)

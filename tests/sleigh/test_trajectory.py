@@ -103,3 +103,25 @@ def test_trajectory_bad_input(rng):
         sleigh.trajectory(np.nan, 0.9, [0, 1])
     with pytest.raises(HydrosleighError, match="unknown options"):
         sleigh.trajectory(0.1, 0.9, [0, 1], rtol=1e-3)
+
+
+@pytest.mark.parametrize("Z", [1e-3, 1e-6, 1e-9, 1e-12])
+def test_near_classical_positions_keep_their_digits(Z):
+    """Small Z (blade almost on a principal axis): the limit radius |L1/Z| is huge, but positions along
+    the transition agree with the engine to 1e-11 absolute (the path's scale is ~10), not to eps |L1/Z|."""
+    from hydrosleigh import batch
+
+    sleigh = PlanarSleigh(PlanarInertia(J=4.18, L1=2.0, L2=0.6, M=2.0, N=2.0, Z=Z))
+    sol = sleigh.solution(0.2, 1.0)
+    t = sol.time_shift + np.linspace(-20, 20, 41) / sol.A
+    exact = sleigh.trajectory(0.2, 1.0, t)
+    numeric = sleigh.trajectory(0.2, 1.0, t, method="numeric", rtol=1e-13, atol=1e-14)
+    assert np.max(np.hypot(exact.x - numeric.x, exact.y - numeric.y)) < 1e-11
+    batched = batch.trajectories(sleigh.inertia.matrix[None], np.array([0.2]), np.array([1.0]), t)
+    assert np.allclose(batched.x[0], exact.x, rtol=0, atol=1e-12)
+    # far out: on the (huge) limit circle about the future centre, to 1e-9 of the radius
+    a = sleigh.asymptotics(0.2, 1.0)
+    far = sleigh.trajectory(0.2, 1.0, sol.time_shift + np.array([1e3, 1e6]) / sol.A)
+    centre = np.array(a.limit_centers[1])
+    distances = np.hypot(far.x - centre[0], far.y - centre[1])
+    assert np.allclose(distances, a.radius, rtol=1e-9)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -12,9 +13,7 @@ from ..simulate import Trajectory
 from .asymptotics import Asymptotics, asymptotic_data
 from .explicit import TRANSITION, ExplicitSolution, explicit_solution
 from .planar_inertia import PlanarInertia
-from .trajectory import T_CUT, exact_configuration
-
-_BLADE = np.array([0.0, 0.0, 1.0])
+from .trajectory import T_CUT, exact_configuration, exact_state
 
 
 @dataclass(frozen=True)
@@ -101,6 +100,10 @@ class PlanarSleigh:
 
     def engine(self):
         """The generic EPS system of this sleigh (se(2), constraint ``v2 = 0``)."""
+        return self._engine
+
+    @functools.cached_property
+    def _engine(self):
         from ..eps import EPSSystem
 
         return EPSSystem.planar_sleigh(self.inertia.matrix)
@@ -115,7 +118,7 @@ class PlanarSleigh:
         t = time_grid(t)
         x0, y0 = finite_float(x0, "x0"), finite_float(y0, "y0")
         if method == "numeric":
-            return self.engine().simulate(
+            return self._engine.simulate(
                 [finite_float(omega0, "omega0"), finite_float(v10, "v10"), 0.0], t,
                 orientation0=finite_float(phi0, "phi0"), position0=[x0, y0], **options,
             )
@@ -124,10 +127,9 @@ class PlanarSleigh:
         if options:
             raise HydrosleighError(f"unknown options for method='exact': {', '.join(sorted(options))}")
         sol = self.solution(omega0, v10, phi0)
-        omega, v1 = sol.omega(t), sol.v1(t)
-        phi, x, y = exact_configuration(sol, t, x0, y0)
+        omega, v1, phi, x, y = exact_state(sol, t, x0, y0)
         xi = np.stack([omega, v1, np.zeros_like(omega)], axis=1)
-        engine = self.engine()
+        engine = self._engine
         mu = engine.momentum(xi)
         return Trajectory(
             t=t, xi=xi, mu=mu, multipliers=engine.multipliers(mu), orientation=phi,
@@ -155,7 +157,8 @@ class PlanarSleigh:
 
     def _limit_centers(self, sol: ExplicitSolution, x0: float, y0: float):
         """Positions of C for ``t -> -inf`` and ``t -> +inf`` (the centres of the limit circles)."""
-        past, future = -(T_CUT + 1.0 - sol.tau0) / sol.A, (T_CUT + 1.0 - sol.tau0) / sol.A
+        # T = A t + tau0 just past -T_CUT and +T_CUT, where C has stopped moving
+        past, future = (-(T_CUT + 1.0) - sol.tau0) / sol.A, (T_CUT + 1.0 - sol.tau0) / sol.A
         phi, x, y = exact_configuration(sol, np.array([past, future]), x0, y0)
         offset = -self.inertia.L1 / self.inertia.Z
         centres = np.stack([x - offset * np.sin(phi), y + offset * np.cos(phi)], axis=1)

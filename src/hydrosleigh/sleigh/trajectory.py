@@ -246,14 +246,59 @@ def transition_state_arrays(A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0,
 
 
 def _state_from_columns(columns: np.ndarray, t: np.ndarray, engine: str):
-    """:func:`transition_state_arrays` for the constants stacked as rows of ``columns`` ``(13, n)``."""
+    """:func:`transition_state_arrays` for the constants stacked as rows of ``columns`` ``(13, n)``.
+
+    Near-classical solutions (see :func:`near_classical`) get their positions again by
+    :func:`_near_classical_positions`, free of the cancellation of the point-C form."""
+    state = _state_from_columns_c(columns, t, engine)
+    rows = np.flatnonzero(near_classical(columns))
+    if rows.size:
+        x, y = _near_classical_positions(columns[:, rows], t if t.ndim == 1 else t[rows])
+        state[3][rows] = x
+        state[4][rows] = y
+    return state
+
+
+def near_classical(columns: np.ndarray) -> np.ndarray:
+    """Rows with ``Z != 0`` whose point C lies much farther from P than the path of the transition goes.
+
+    There ``P = C + (L1/Z)(sin phi, -cos phi)`` subtracts two numbers of the size of the limit radius
+    ``|L1/Z|`` to get a position of the size of the path (at most ``2 T_CUT |beta| + pi |c2|`` inside the
+    window): it loses ``log10 |L1/Z| / path`` digits. Those rows integrate P itself instead.
+    """
+    beta, c2, Z, L1 = columns[4], columns[6], columns[7], columns[8]
+    return (Z != 0.0) & (np.abs(L1) > np.abs(Z) * (2.0 * T_CUT * np.abs(beta) + np.pi * np.abs(c2)))
+
+
+def _near_classical_positions(columns: np.ndarray, t: np.ndarray):
+    """``x, y`` integrating ``v1 (cos phi, sin phi)`` inside ``|T| <= T_CUT`` and continuing past it along
+    the limit circle by its exact chord ``2 (-L1/Z) sin(dphi/2)`` in the direction ``phi_cut + dphi/2``, with
+    ``dphi = phi(T) - phi(T_cut)`` from its closed form (``alpha (-L1/Z) = beta``: no large factors)."""
+    A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0 = columns[:, :, None]
+    sigma_c1, sigma_c2, offset_phi, offset = _derived_constants(columns)[:4, :, None]
+    integrand = _Integrand(sigma_c1, alpha, offset_phi, np.ones_like(sigma_c1, dtype=bool), beta, sigma_c2)
+    T = A * t + tau0
+    T_cut = _clamp(T)
+    drift = _running_integral_general(integrand, T_cut, _clamp(tau0[:, 0]))
+    x, y = x0 + drift[0], y0 + drift[1]
+    phi_cut = _heading_terms(T_cut, sigma_c1, alpha, offset_phi, False)[0]
+    beyond, inside = np.abs(T), np.abs(T_cut)
+    d_log_cosh = (beyond - inside) + (np.log1p(np.exp(-2.0 * beyond)) - np.log1p(np.exp(-2.0 * inside)))
+    d_phi = alpha * d_log_cosh + sigma_c1 * (gudermannian(T) - gudermannian(T_cut))
+    chord = offset * 2.0 * np.sin(0.5 * d_phi)
+    middle = phi_cut + 0.5 * d_phi
+    return x + chord * np.cos(middle), y + chord * np.sin(middle)
+
+
+def _state_from_columns_c(columns: np.ndarray, t: np.ndarray, engine: str):
+    """The point-C form of :func:`_state_from_columns` (P integrated directly for ``Z = 0``)."""
     if engine == "numba":
         fast = _numba_states(np.ascontiguousarray(columns.T), t)
         if fast is not None:
             state, skipped = fast
             if np.any(skipped):
                 rows = np.flatnonzero(skipped)
-                rest = _state_from_columns(columns[:, rows], t, "numpy")
+                rest = _state_from_columns_c(columns[:, rows], t, "numpy")
                 for full, part in zip(state, rest, strict=True):
                     full[rows] = part
             return tuple(state)
@@ -263,7 +308,7 @@ def _state_from_columns(columns: np.ndarray, t: np.ndarray, engine: str):
     if groups is not None:  # solutions of very different panel needs: bounded memory, group by group
         state = [np.empty((columns.shape[1], t.shape[-1])) for _ in range(5)]
         for rows in groups:
-            part = _state_from_columns(columns[:, rows], t if t.ndim == 1 else t[rows], "numpy")
+            part = _state_from_columns_c(columns[:, rows], t if t.ndim == 1 else t[rows], "numpy")
             for full, values in zip(state, part, strict=True):
                 full[rows] = values
         return tuple(state)
