@@ -100,24 +100,27 @@ class Scenario:
 
 
 # -- reading -------------------------------------------------------------------------------------
-def load_scenario(path: str | Path | None = None) -> Scenario:
+def load_scenario(path: str | Path | None = None) -> Scenario | SystemScenario:
     """Read and validate a scenario file; ``None`` gives the built-in example."""
     if path is None:
         text = resources.files("hydrosleigh").joinpath("data/example.toml").read_text(encoding="utf-8")
-        source = BUILTIN_SOURCE
-    else:
-        source = str(path)
-        path = Path(path)
-        if path.is_dir():
-            raise ScenarioError("is a directory, expected a TOML file", source=source)
-        if not path.exists():
-            raise ScenarioError("no such file", source=source)
-        try:
-            text = path.read_text(encoding="utf-8")
-        except (OSError, UnicodeDecodeError) as exc:
-            raise ScenarioError(f"cannot be read: {exc}", source=source) from exc
-    return scenario_from_mapping(parse_toml(text, source), source,
-                                 base_dir=None if path is None else Path(path).parent)
+        return scenario_from_mapping(parse_toml(text, BUILTIN_SOURCE), BUILTIN_SOURCE)
+    return scenario_from_mapping(read_toml_file(path), str(path), base_dir=Path(path).parent)
+
+
+def read_toml_file(path: str | Path, what: str = "a TOML file") -> dict:
+    """Parse a TOML file; a missing, unreadable or malformed file is a :class:`ScenarioError` naming it."""
+    source = str(path)
+    path = Path(path)
+    if path.is_dir():
+        raise ScenarioError(f"is a directory, expected {what}", source=source)
+    if not path.exists():
+        raise ScenarioError("no such file", source=source)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ScenarioError(f"cannot be read: {exc}", source=source) from exc
+    return parse_toml(text, source)
 
 
 def parse_toml(text: str, source: str) -> dict:

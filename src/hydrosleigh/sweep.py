@@ -81,7 +81,7 @@ import numpy as np
 
 from . import batch
 from .errors import HydrosleighError, OptionalDependencyError, ScenarioError
-from .scenario import Scenario, parse_toml, scenario_from_mapping
+from .scenario import Scenario, read_toml_file, scenario_from_mapping
 
 DEFAULT_CHUNK_SIZE = 256
 DEFAULT_SETTLE_TOLERANCE = 1e-3
@@ -183,14 +183,8 @@ class Sweep:
 
 def load_sweep(path) -> Sweep:
     """Read and validate a sweep file; every error names the file and the field (``ScenarioError``)."""
-    source = str(path)
-    path = Path(path)
-    if path.is_dir():
-        raise ScenarioError("is a directory, expected a sweep TOML file", source=source)
-    if not path.exists():
-        raise ScenarioError("no such file", source=source)
-    data = parse_toml(path.read_text(encoding="utf-8"), source)
-    return sweep_from_mapping(data, source, base_dir=path.parent)
+    data = read_toml_file(path, "a sweep TOML file")
+    return sweep_from_mapping(data, str(path), base_dir=Path(path).parent)
 
 
 def sweep_from_mapping(data: dict, source: str = "<sweep>", base_dir: Path | None = None) -> Sweep:
@@ -240,7 +234,7 @@ def _base_mapping(data: dict, source: str, base_dir: Path | None, err) -> dict:
         path = Path(reference) if base_dir is None else base_dir / reference
         if not path.is_file():
             raise err("base", f"no such scenario file: {path}")
-        base = parse_toml(path.read_text(encoding="utf-8"), str(path))
+        base = read_toml_file(path, "a scenario file")
     for name, value in data.items():  # inline tables override the base's keys
         if isinstance(value, dict) and isinstance(base.get(name), dict):
             base[name] = {**base[name], **value}
