@@ -251,7 +251,10 @@ def _state_from_columns(columns: np.ndarray, t: np.ndarray, engine: str):
     Near-classical solutions (see :func:`near_classical`) get their positions again by
     :func:`_near_classical_positions`, free of the cancellation of the point-C form."""
     state = _state_from_columns_c(columns, t, engine)
-    rows = np.flatnonzero(near_classical(columns))
+    if columns.shape[1] == 1:  # one solution: the test in floats (NumPy calls on 1-element arrays cost more)
+        rows = np.zeros(1 if near_classical(*(float(columns[k, 0]) for k in (4, 6, 7, 8))) else 0, dtype=np.intp)
+    else:
+        rows = np.flatnonzero(near_classical(columns[4], columns[6], columns[7], columns[8]))
     if rows.size:
         x, y = _near_classical_positions(columns[:, rows], t if t.ndim == 1 else t[rows])
         state[3][rows] = x
@@ -259,15 +262,15 @@ def _state_from_columns(columns: np.ndarray, t: np.ndarray, engine: str):
     return state
 
 
-def near_classical(columns: np.ndarray) -> np.ndarray:
-    """Rows with ``Z != 0`` whose point C lies much farther from P than the path of the transition goes.
+def near_classical(beta, c2, Z, L1):
+    """Whether ``Z != 0`` and the point C lies much farther from P than the path of the transition goes
+    (floats or arrays).
 
     There ``P = C + (L1/Z)(sin phi, -cos phi)`` subtracts two numbers of the size of the limit radius
     ``|L1/Z|`` to get a position of the size of the path (at most ``2 T_CUT |beta| + pi |c2|`` inside the
     window): it loses ``log10 |L1/Z| / path`` digits. Those rows integrate P itself instead.
     """
-    beta, c2, Z, L1 = columns[4], columns[6], columns[7], columns[8]
-    return (Z != 0.0) & (np.abs(L1) > np.abs(Z) * (2.0 * T_CUT * np.abs(beta) + np.pi * np.abs(c2)))
+    return (Z != 0.0) & (abs(L1) > abs(Z) * (2.0 * T_CUT * abs(beta) + math.pi * abs(c2)))
 
 
 def _near_classical_positions(columns: np.ndarray, t: np.ndarray):
