@@ -80,6 +80,7 @@ from pathlib import Path
 import numpy as np
 
 from . import batch
+from ._atomic import atomic_write_bytes, atomic_write_text
 from .errors import HydrosleighError, OptionalDependencyError, ScenarioError
 from .scenario import Scenario, read_toml_file, scenario_from_mapping
 
@@ -480,14 +481,8 @@ def _rows_to_csv(rows: list[dict], header: bool) -> str:
     return buffer.getvalue()
 
 
-def _atomic_write(path: Path, text: str | bytes) -> None:
-    temporary = path.with_name(f".{path.name}.tmp-{os.getpid()}")
-    mode = "wb" if isinstance(text, bytes) else "w"
-    with open(temporary, mode, **({} if isinstance(text, bytes) else {"encoding": "utf-8", "newline": ""})) as f:
-        f.write(text)
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(temporary, path)
+def _atomic_write(path: Path, data: str | bytes) -> None:
+    (atomic_write_bytes if isinstance(data, bytes) else atomic_write_text)(path, data)
 
 
 class _Parts:

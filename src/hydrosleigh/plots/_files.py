@@ -2,41 +2,10 @@
 
 from __future__ import annotations
 
-import contextlib
 import io
-import os
-import tempfile
 from pathlib import Path
 
 from .._atomic import atomic_write_bytes
-
-
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
-
-
-@contextlib.contextmanager
-def atomic_path(path):
-    """Yield a temporary path beside ``path``; when the block succeeds, rename it onto ``path``.
-
-    For writers that need a file name (the animation writers). The temporary name keeps the target's
-    suffix, by which writers choose their format. On an exception it is removed and ``path`` is left
-    untouched. Missing parent directories are created (as :mod:`hydrosleigh._atomic` does).
-    """
-    target = Path(path)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=target.suffix)
-    os.close(handle)
-    try:
-        yield Path(temporary)
-        os.chmod(temporary, 0o666 & ~_umask())
-        os.replace(temporary, target)
-    except BaseException:
-        with contextlib.suppress(FileNotFoundError):
-            os.unlink(temporary)
-        raise
 
 
 def figure_bytes(figure, format: str = "png", dpi: float | None = None) -> bytes:

@@ -6,9 +6,9 @@ from pathlib import Path
 
 import numpy as np
 
+from .._atomic import atomic_path
 from ..errors import HydrosleighError, OptionalDependencyError
 from ._draw import PATH_COLOR, body_size, draw_body, draw_limit_circles, new_figure, sample_indices, update_body
-from ._files import atomic_path
 
 WRITERS = {".gif": "pillow", ".mp4": "ffmpeg"}
 
