@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .._validate import finite_float, finite_vector
-from ..errors import HydrosleighError, ShapeError
+from ..errors import ShapeError
 from ..inertia.added.ellipse import ellipse_added_inertia
 from ..inertia.rigid import planar_rigid_inertia
 from ..shapes import PLANAR_SHAPES
@@ -121,7 +121,5 @@ class EllipticSleigh:
         return ellipse_added_inertia(self.semi_axes, self.density, self.center, self.orientation)
 
     def total_inertia(self) -> PlanarInertia:
-        try:
-            return PlanarInertia.from_matrix(self.body_inertia() + self.added_inertia())
-        except HydrosleighError as exc:  # pragma: no cover - body + fluid is always positive definite
-            raise HydrosleighError(f"total inertia: {exc}") from exc
+        """Body plus fluid, ``I = I_B + I_F``, about P in blade axes (positive definite: ``m, I > 0``)."""
+        return PlanarInertia.from_matrix(self.body_inertia() + self.added_inertia())

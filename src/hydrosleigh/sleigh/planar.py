@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import functools
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -163,9 +163,6 @@ class PlanarSleigh:
         offset = -self.inertia.L1 / self.inertia.Z
         centres = np.stack([x - offset * np.sin(phi), y + offset * np.cos(phi)], axis=1)
         return tuple(tuple(float(v) for v in row) for row in centres)
-
-    def with_inertia(self, **changes) -> PlanarSleigh:
-        return PlanarSleigh(replace(self.inertia, **changes))
 
 
 
