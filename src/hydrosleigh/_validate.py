@@ -9,6 +9,11 @@ import numpy as np
 
 from .errors import HydrosleighError, InertiaError
 
+# Inputs beyond this magnitude are refused: products of a few of them (E = J Z^2, the energy times E, ...)
+# would overflow float64, and no physical sleigh needs them in any consistent units.
+MAX_MAGNITUDE = 1e50
+TOO_LARGE = f"must be at most {MAX_MAGNITUDE:.0e} in magnitude (larger values overflow derived quantities)"
+
 
 def finite_float(value, name: str, *, positive: bool = False, nonnegative: bool = False) -> float:
     """Return ``value`` as a float, or raise naming ``name`` if it is not a finite real number."""
@@ -17,6 +22,8 @@ def finite_float(value, name: str, *, positive: bool = False, nonnegative: bool 
     result = float(value)
     if not math.isfinite(result):
         raise HydrosleighError(f"{name} must be finite, got {result}")
+    if abs(result) > MAX_MAGNITUDE:
+        raise HydrosleighError(f"{name} {TOO_LARGE}, got {result:g}")
     if positive and result <= 0.0:
         raise HydrosleighError(f"{name} must be positive, got {result}")
     if nonnegative and result < 0.0:
@@ -35,6 +42,8 @@ def finite_vector(value, name: str, length: int | None = None) -> np.ndarray:
         raise HydrosleighError(f"{name} must be {want}, got shape {array.shape}")
     if not np.all(np.isfinite(array)):
         raise HydrosleighError(f"{name} must be finite, got {array.tolist()}")
+    if np.any(np.abs(array) > MAX_MAGNITUDE):
+        raise HydrosleighError(f"{name} {TOO_LARGE}")
     return array
 
 
@@ -60,6 +69,8 @@ def symmetric_positive_definite(matrix, name: str, size: int, *, rtol: float = 1
         raise InertiaError(f"{name} must have shape ({size}, {size}), got {array.shape}")
     if not np.all(np.isfinite(array)):
         raise InertiaError(f"{name} must be finite")
+    if np.any(np.abs(array) > MAX_MAGNITUDE):
+        raise InertiaError(f"{name} {TOO_LARGE}")
     scale = float(np.max(np.abs(array)))
     asymmetry = float(np.max(np.abs(array - array.T)))
     if asymmetry > rtol * max(scale, np.finfo(float).tiny):

@@ -421,9 +421,10 @@ def _asymptotic_block(f: np.ndarray, out: dict) -> None:
         sine /= denominator  # the ratio (cosh - cos) / sinh
         size *= sine
         distance = out["center_distance"]
-        np.multiply(2.0 * np.pi * D / Z**2, size, out=distance)
+        np.multiply(2.0 * np.pi * D, size, out=distance)
         distance /= c1**2 + alpha**2
         np.sqrt(distance, out=distance)
+        distance /= np.abs(Z)  # after the root: Z**2 underflows for |Z| < 1e-154, d ~ 1/|Z| does not
         np.divide(E, D, out=out["stability_rate"])
     out["center_point_x"].fill(0.0)
     np.negative(np.sign(Z), out=out["limit_rotation"], casting="unsafe")  # lim omega = A alpha, alpha = -DZ/E

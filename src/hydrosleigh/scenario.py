@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ._validate import MAX_MAGNITUDE, TOO_LARGE
 from .eps import EPSSystem
 from .errors import ConstraintError, HydrosleighError, ScenarioError
 from .inertia import spatial_rigid_inertia
@@ -197,6 +198,8 @@ class _Reader:
         value = float(value)
         if not math.isfinite(value):
             raise self.error(name, f"must be finite, got {value}")
+        if abs(value) > MAX_MAGNITUDE:
+            raise self.error(name, f"{TOO_LARGE}, got {value:g}")
         if positive and value <= 0.0:
             raise self.error(name, f"must be positive, got {value}")
         if nonnegative and value < 0.0:
@@ -258,6 +261,8 @@ class _Reader:
         kind = shape.get("kind")
         if kind is None:
             raise self.error("shape.kind", "missing (e.g. kind = \"ellipse\")")
+        if not isinstance(kind, str):
+            raise self.error("shape.kind", f"must be a string such as \"ellipse\", got {_type_name(kind)}")
         if kind == "ellipse":
             return self.ellipse(shape, mass, inertia, com, density)
         from .shapes import PLANAR_SHAPES

@@ -28,7 +28,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._validate import as_sequence
+from ._validate import MAX_MAGNITUDE, TOO_LARGE, as_sequence
 from .errors import HydrosleighError, ScenarioError, ShapeError
 
 __all__ = [
@@ -67,6 +67,8 @@ def _number(value, parameter: str, *, positive=False, nonnegative=False) -> floa
     result = float(value)
     if not math.isfinite(result):
         raise _shape_error(parameter, f"must be finite, got {result}")
+    if abs(result) > MAX_MAGNITUDE:
+        raise _shape_error(parameter, f"{TOO_LARGE}, got {result:g}")
     if positive and result <= 0.0:
         raise _shape_error(parameter, f"must be positive, got {result}")
     if nonnegative and result < 0.0:
@@ -88,6 +90,8 @@ def _array(value, parameter: str, shape: tuple) -> np.ndarray:
         raise _shape_error(parameter, f"must have shape ({want}), got {array.shape}")
     if not np.all(np.isfinite(array)):
         raise _shape_error(parameter, "must be finite")
+    if np.any(np.abs(array) > MAX_MAGNITUDE):
+        raise _shape_error(parameter, TOO_LARGE)
     return array
 
 
@@ -1008,7 +1012,7 @@ def shape_from_mapping(table: Mapping, *, base_dir=None):
     kind = table.get("kind")
     if kind is None:
         raise ScenarioError(f"missing (one of {', '.join(_KINDS)})", field="shape.kind")
-    if kind not in _KINDS:
+    if not isinstance(kind, str) or kind not in _KINDS:
         raise ScenarioError(f"unknown shape kind {kind!r} (one of {', '.join(_KINDS)})", field="shape.kind")
     arguments = _check_table(table, kind)
     if kind == "ellipse" and "blade_angle" in arguments:

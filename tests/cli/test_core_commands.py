@@ -185,3 +185,15 @@ def test_error_names_the_matrix_entry_once(tmp_path, capsys):
     assert main(["asymptotics", str(path)]) == 2
     err = capsys.readouterr().err
     assert err.count(str(path)) == 1 and "inertia.matrix[1][2]: must be a number" in err
+
+
+@pytest.mark.parametrize("replace,field", [
+    ("mass = 1.0", "mass = 1e300"), ("kind = \"ellipse\"", "kind = [1]"),
+])
+def test_absurd_values_are_clear_errors(tmp_path, capsys, replace, field):
+    """Magnitudes that would overflow derived quantities, and a non-string shape kind: exit 2, one line."""
+    text = '[body]\nmass = 1.0\ninertia = 1.0\n[shape]\nkind = "ellipse"\nsemi_axes = [2.0, 1.0]\n'
+    path = write(tmp_path, text.replace(replace, field))
+    assert main(["asymptotics", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and ("body.mass" in err or "shape.kind" in err)

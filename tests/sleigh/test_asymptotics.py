@@ -181,3 +181,15 @@ def test_limit_centres_for_data_near_the_line_of_equilibria(side):
     t = (np.array([-1e3, 1e3]) - sol.tau0) / sol.A
     c = point_c(sleigh, sleigh.trajectory(omega0, v10, t))
     assert np.allclose(np.array(a.limit_centers), c, atol=1e-9)
+
+
+def test_tiny_z_has_finite_asymptotics_in_single_and_batch():
+    """|Z| = 1e-300 (a nearly classical sleigh): radius and distance ~ 1/|Z| stay finite; batch = single."""
+    from hydrosleigh import batch
+
+    inertia = PlanarInertia(J=4.18, L1=2.0, L2=0.6, M=2.0, N=2.0, Z=1e-300)
+    single = PlanarSleigh(inertia).asymptotics()
+    assert np.isfinite(single.center_distance) and single.center_distance > 1e299
+    assert np.isclose(single.radius, 2e300)
+    arrays = batch.asymptotics(inertia.matrix[None])
+    assert np.isclose(arrays["center_distance"][0], single.center_distance, rtol=1e-12)

@@ -36,8 +36,8 @@ def center_distance(inertia: PlanarInertia) -> float | None:
     k = solution_constants(inertia)
     alpha, c1 = k["alpha"], k["c1"]
     ratio = cosh_minus_cos_over_sinh(np.pi * alpha, np.pi * c1)  # same sign as alpha
-    d_squared = 2.0 * np.pi * inertia.D / inertia.Z**2 * (alpha * ratio) / (c1**2 + alpha**2)
-    return float(np.sqrt(d_squared))
+    # divide by |Z| after the square root: Z**2 underflows for |Z| < 1e-154 while d ~ 1/|Z| is representable
+    return float(np.sqrt(2.0 * np.pi * inertia.D * (alpha * ratio) / (c1**2 + alpha**2)) / abs(inertia.Z))
 
 
 def rotation_name(omega: float) -> str | None:
