@@ -252,3 +252,21 @@ def test_mesh_table_path_is_relative_to_base_dir(tmp_path):
     (tmp_path / "cube.obj").write_text("\n".join(obj))
     mesh = shape_from_mapping({"kind": "mesh", "path": "cube.obj"}, base_dir=tmp_path)
     assert mesh.volume == pytest.approx(8.0)
+
+
+def test_superellipse_extremes_are_clear_errors_or_finite():
+    """n log10(A/B) > 250 would overflow r(t): refused; large but representable sizes stay finite."""
+    import numpy as np
+    import pytest
+
+    from hydrosleigh import added_inertia, shapes
+    from hydrosleigh.errors import ShapeError
+
+    with pytest.raises(ShapeError, match="exponent"):
+        shapes.Superellipse((1.0, 1e-300), 3.0)
+    big = added_inertia(shapes.Superellipse((1e40, 0.5e40), 4.0)).matrix
+    small = added_inertia(shapes.Superellipse((1.0, 0.5), 4.0)).matrix
+    scale = np.diag([1e80, 1e40, 1e40])  # entries scale as L^(p_i + p_j), p = (2, 1, 1)
+    scaled = scale @ small @ scale
+    assert np.all(np.isfinite(big))
+    assert np.allclose(np.diag(big), np.diag(scaled), rtol=1e-10)

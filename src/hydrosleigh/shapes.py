@@ -349,19 +349,24 @@ class Superellipse:
         if exponent < 2.0:
             raise _shape_error("exponent", f"must be >= 2 (below 2 the curvature is infinite at the axis "
                                f"points; use Polygon or Points), got {exponent}")
+        # (max/min)^n must stay well inside float64 for r(t) and its derivatives
+        if exponent * math.log10(max(axes) / min(axes)) > 250.0:
+            raise _shape_error("exponent", f"too large for semi-axes {axes.tolist()}: need n log10(A/B) <= 250 "
+                               f"(the curve is a rectangle to machine precision; use Polygon), got {exponent}")
         object.__setattr__(self, "exponent", exponent)
         object.__setattr__(self, "center", _pair(self.center, "center"))
         object.__setattr__(self, "orientation", _number(self.orientation, "orientation"))
 
     def _radius(self, t):
-        a, b = self.semi_axes
+        size = max(self.semi_axes)  # work with semi-axes <= 1 so that a**n cannot overflow
+        a, b = (axis / size for axis in self.semi_axes)
         n = self.exponent
         cos_n, sin_n = _abs_power_derivatives(np.cos(t), np.sin(t), n)
         f, df, d2f = (cos_n[k] / a**n + sin_n[k] / b**n for k in range(3))
         r = f ** (-1.0 / n)
         dr = -r / (n * f) * df
         d2r = -(1.0 / n) * (-(1.0 / n + 1.0) * f ** (-1.0 / n - 2.0) * df * df + f ** (-1.0 / n - 1.0) * d2f)
-        return r, dr, d2r
+        return size * r, size * dr, size * d2r
 
     @property
     def is_analytic(self) -> bool:
