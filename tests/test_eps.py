@@ -258,3 +258,12 @@ def test_planar_inertia_roundtrip_and_positivity(seed):
     inertia = PlanarInertia.from_matrix(matrix)
     assert np.allclose(inertia.matrix, 0.5 * (matrix + matrix.T), atol=1e-13)
     assert inertia.D > 0.0 and inertia.E >= 0.0
+
+
+def test_unreachable_time_grid_is_refused_early():
+    """A grid far beyond max_steps is refused after the first steps, not integrated for hours."""
+    system = EPSSystem.planar_sleigh(np.diag([2.0, 1.0, 3.0]) + 0.1)
+    with pytest.raises(HydrosleighError, match="max_steps"):
+        system.simulate([0.3, 1.0, 0.0], [0.0, 1e40])
+    with pytest.raises(HydrosleighError, match="max_steps must be"):
+        system.simulate([0.3, 1.0, 0.0], [0.0, 1.0], max_steps=0)

@@ -10,6 +10,7 @@ Every error names the file and the field (``ScenarioError``).
 
 from __future__ import annotations
 
+import contextlib
 import math
 import tomllib
 from dataclasses import dataclass, field
@@ -90,8 +91,9 @@ class Scenario:
 
     def trajectory(self, method: str = "exact", **options):
         initial = self.require_initial()
-        return self.sleigh.trajectory(initial.omega, initial.v1, self.times, initial.phi, initial.x,
-                                      initial.y, method=method, **options)
+        with _naming(self.source):
+            return self.sleigh.trajectory(initial.omega, initial.v1, self.times, initial.phi, initial.x,
+                                          initial.y, method=method, **options)
 
     def asymptotics(self):
         if self.initial is None:
@@ -442,7 +444,19 @@ class SystemScenario:
     data: dict = field(repr=False)
 
     def trajectory(self):
-        return self.system.simulate(self.velocity, self.times, position0=self.position, **self.options)
+        with _naming(self.source):
+            return self.system.simulate(self.velocity, self.times, position0=self.position, **self.options)
+
+
+@contextlib.contextmanager
+def _naming(source: str):
+    """Errors of a run (a time grid out of reach, say) name the scenario file too."""
+    try:
+        yield
+    except ScenarioError:
+        raise
+    except HydrosleighError as exc:
+        raise ScenarioError(str(exc), source=source) from exc
 
 
 def default_times(sleigh: PlanarSleigh, initial: Initial) -> np.ndarray:

@@ -135,33 +135,44 @@ def _state_layout(system):
     return rhs, initial, split, tidy
 
 
-def _integrate_one_way(rhs, y0, targets, method, rtol, atol, project):
-    """States at ``targets`` (sorted away from 0, all of one sign) integrating from ``t = 0``."""
+def _integrate_one_way(rhs, y0, targets, method, rtol, atol, project, max_steps):
+    """States at ``targets`` (sorted away from 0, all of one sign) integrating from ``t = 0``.
+
+    SciPy's solver is stepped here (as ``solve_ivp`` does) so that ``project`` can act after each step and
+    the step count is bounded: a time grid far beyond what ``max_steps`` can reach is refused early (the
+    rate measured over the first steps predicts the total) instead of running for hours.
+    """
     if targets.size == 0:
         return np.empty((0, y0.size))
     t_end = float(targets[-1])
-    if project is None:
-        sol = scipy.integrate.solve_ivp(
-            rhs, (0.0, t_end), y0, method=method, t_eval=targets, rtol=rtol, atol=atol
-        )
-        if not sol.success:
-            raise HydrosleighError(f"integration failed: {sol.message}")
-        return sol.y.T
     solver = getattr(scipy.integrate, method)(rhs, 0.0, y0, t_end, rtol=rtol, atol=atol)
     out = np.empty((targets.size, y0.size))
-    filled = 0
+    filled = steps = 0
     direction = np.sign(t_end)
     while filled < targets.size:
         message = solver.step()
+        steps += 1
         if solver.status == "failed":
             raise HydrosleighError(f"integration failed: {message}")
+        _check_step_budget(steps, solver.t, t_end, max_steps)
         interpolant = solver.dense_output()
         while filled < targets.size and direction * (targets[filled] - solver.t) <= 0.0:
-            out[filled] = project(interpolant(targets[filled]))
+            state = interpolant(targets[filled])
+            out[filled] = state if project is None else project(state)
             filled += 1
-        solver.y = project(solver.y)
-        solver.f = rhs(solver.t, solver.y)
+        if project is not None:
+            solver.y = project(solver.y)
+            solver.f = rhs(solver.t, solver.y)
     return out
+
+
+def _check_step_budget(steps: int, t_now: float, t_end: float, max_steps: int) -> None:
+    predicted = steps * abs(t_end / t_now) if t_now != 0.0 else np.inf
+    if steps > max_steps or (steps >= min(1000, max_steps) and predicted > max_steps):
+        raise HydrosleighError(
+            f"t: reaching t = {t_end:g} needs about {predicted:.3g} steps, more than max_steps = {max_steps} "
+            "(shorten the time grid, loosen rtol/atol, or raise max_steps)"
+        )
 
 
 def integrate(
@@ -175,6 +186,7 @@ def integrate(
     rtol: float = 1e-10,
     atol: float = 1e-12,
     project: bool = False,
+    max_steps: int = 500_000,
 ) -> Trajectory:
     """Integrate an :class:`~hydrosleigh.eps.EPSSystem` from the body velocity ``xi0`` at ``t = 0``.
 
@@ -193,6 +205,8 @@ def integrate(
     project : bool
         After each step, project the momentum back onto the constraint subspace and the initial energy
         level (explicit Runge--Kutta methods only), and the rotation back onto SO(3).
+    max_steps : int
+        Bound on the steps in each direction of time; a grid that would need more is refused early.
     """
     if method not in _METHODS:
         raise HydrosleighError(f"method must be one of {', '.join(_METHODS)}, got {method!r}")
@@ -220,8 +234,10 @@ def integrate(
             y[:dim] = system.project(y[:dim], energy0)
             return y
 
-    forward = _integrate_one_way(rhs, y0, t[t > 0.0], method, rtol, atol, projector)
-    backward = _integrate_one_way(rhs, y0, t[t < 0.0][::-1], method, rtol, atol, projector)[::-1]
+    if isinstance(max_steps, bool) or not isinstance(max_steps, int | np.integer) or max_steps < 1:
+        raise HydrosleighError(f"max_steps must be a positive integer, got {max_steps!r}")
+    forward = _integrate_one_way(rhs, y0, t[t > 0.0], method, rtol, atol, projector, int(max_steps))
+    backward = _integrate_one_way(rhs, y0, t[t < 0.0][::-1], method, rtol, atol, projector, int(max_steps))[::-1]
     at_zero = y0[None, :] if np.any(t == 0.0) else np.empty((0, y0.size))
     states = np.concatenate([backward, at_zero, forward])
     mu, orientation, position = split(states)

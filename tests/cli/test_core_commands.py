@@ -128,6 +128,7 @@ BAD = {
     "ellipse B <= 0": ('[body]\nmass = 1.0\ninertia = 1.0\n[shape]\nkind = "ellipse"\nsemi_axes = [1.0, 0.0]\n',
                        "shape.semi_axes", "positive"),
     "table is a value": ("initial = 3\n[inertia]\nJ = 1\n", "initial", "must be a table"),
+    "time grid out of reach": (SYSTEM.replace("stop = 10", "stop = 1e40"), "t: reaching", "max_steps"),
 }
 
 
