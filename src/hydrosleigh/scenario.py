@@ -28,6 +28,7 @@ from .sleigh.explicit import TRANSITION
 
 BUILTIN_SOURCE = "built-in example"
 DEFAULT_SAMPLES = 1001
+MAX_SAMPLES = 1_000_000  # a CSV of ~100 MB; more is a sweep or the library's job
 DEFAULT_HALF_SPAN_T = 12.0
 
 _TABLES = {
@@ -329,8 +330,8 @@ class _Reader:
             raise self.error("time.samples", "missing")
         if isinstance(samples, bool) or not isinstance(samples, int):
             raise self.error("time.samples", f"must be an integer, got {_type_name(samples)}")
-        if samples < 2 or samples > 10_000_000:
-            raise self.error("time.samples", f"must be between 2 and 10000000, got {samples}")
+        if samples < 2 or samples > MAX_SAMPLES:
+            raise self.error("time.samples", f"must be between 2 and {MAX_SAMPLES}, got {samples}")
         if not stop > start:
             raise self.error("time.stop", f"must be greater than time.start ({start}), got {stop}")
         return np.linspace(start, stop, samples)
