@@ -117,19 +117,22 @@ class EPSSystem:
         return np.asarray(xi, dtype=np.float64) @ self._nu.T
 
     # -- dynamics -----------------------------------------------------------------------------------
-    def multipliers(self, mu: np.ndarray) -> np.ndarray:
-        """The Lagrange multipliers ``lambda`` at ``mu`` (shape ``(..., n_constraints)``)."""
+    def _force_and_multipliers(self, mu: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``ad*_{I^-1 mu} mu`` and the multipliers ``lambda = -G^-1 N I^-1 ad*`` (``G = N I^-1 N^T``)."""
         mu = np.asarray(mu, dtype=np.float64)
         force = self.algebra.ad_star(self.velocity(mu), mu)
-        return -(force @ self._inverse @ self._nu.T) @ self._gram_inverse.T
+        return force, -(force @ self._inverse @ self._nu.T) @ self._gram_inverse.T
+
+    def multipliers(self, mu: np.ndarray) -> np.ndarray:
+        """The Lagrange multipliers ``lambda`` at ``mu`` (shape ``(..., n_constraints)``)."""
+        return self._force_and_multipliers(mu)[1]
 
     def vector_field(self, mu: np.ndarray) -> np.ndarray:
         """``mu' = ad*_{I^-1 mu} mu + sum_i lambda_i nu_i``."""
-        mu = np.asarray(mu, dtype=np.float64)
-        force = self.algebra.ad_star(self.velocity(mu), mu)
         if not self.constraints:
-            return force
-        lam = -(force @ self._inverse @ self._nu.T) @ self._gram_inverse.T
+            mu = np.asarray(mu, dtype=np.float64)
+            return self.algebra.ad_star(self.velocity(mu), mu)
+        force, lam = self._force_and_multipliers(mu)
         return force + lam @ self._nu
 
     def project(self, mu: np.ndarray, energy: float | None = None) -> np.ndarray:
