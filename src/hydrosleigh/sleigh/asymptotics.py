@@ -40,6 +40,11 @@ def center_distance(inertia: PlanarInertia) -> float | None:
     return float(np.sqrt(2.0 * np.pi * inertia.D * (alpha * ratio) / (c1**2 + alpha**2)) / abs(inertia.Z))
 
 
+def has_invariant_measure(inertia: PlanarInertia) -> bool:
+    """Smooth invariant measure of the reduced equations iff ``L1 = Z = 0`` (Proposition in section 3)."""
+    return inertia.L1 == 0.0 and inertia.Z == 0.0
+
+
 def rotation_name(omega: float) -> str | None:
     if omega > 0.0:
         return "counterclockwise"
@@ -119,5 +124,5 @@ def asymptotic_data(inertia: PlanarInertia) -> dict:
         limit_rotation=rotation_name(-Z),  # lim omega = A alpha with alpha = -D Z / E
         past_rotation=rotation_name(Z),
         stability_rate=inertia.E / inertia.D if k is not None else None,
-        has_invariant_measure=(L1 == 0.0 and Z == 0.0),
+        has_invariant_measure=has_invariant_measure(inertia),
     )

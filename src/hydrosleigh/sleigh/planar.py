@@ -10,7 +10,7 @@ import numpy as np
 from .._validate import finite_float, time_grid
 from ..errors import HydrosleighError
 from ..simulate import Trajectory
-from .asymptotics import Asymptotics, asymptotic_data
+from .asymptotics import Asymptotics, asymptotic_data, has_invariant_measure
 from .explicit import TRANSITION, ExplicitSolution, explicit_solution
 from .planar_inertia import PlanarInertia
 from .trajectory import T_CUT, exact_configuration, exact_state
@@ -86,7 +86,7 @@ class PlanarSleigh:
 
     def has_invariant_measure(self) -> bool:
         """Smooth invariant measure iff ``L1 = Z = 0`` (Proposition in section 3)."""
-        return self.inertia.L1 == 0.0 and self.inertia.Z == 0.0
+        return has_invariant_measure(self.inertia)
 
     # -- motion -------------------------------------------------------------------------------------
     def solution(self, omega0, v10, phi0: float = 0.0) -> ExplicitSolution:
