@@ -17,6 +17,7 @@ import numpy as np
 
 from . import __version__
 from ._atomic import atomic_write_text
+from ._format import fmt
 from .errors import HydrosleighError
 from .sleigh.explicit import TRANSITION
 
@@ -73,17 +74,6 @@ th { background: #eef3f8; } td.num { font-family: monospace; text-align: right; 
 figure { margin: 1em 0; } figure img { max-width: 100%; border: 1px solid #ddd; }
 figcaption { font-size: 0.9em; color: #555; } .note { background: #fff8e1; padding: 0.5em 1em; }
 """
-
-
-def fmt(value, digits: int = 6) -> str:
-    """How numbers are printed in the report (``%.6g``); ``None`` is "undefined"."""
-    if value is None:
-        return "undefined"
-    if isinstance(value, bool | np.bool_ | str):
-        return str(value)
-    if isinstance(value, tuple | list | np.ndarray):
-        return "(" + ", ".join(fmt(v, digits) for v in value) + ")"
-    return f"{float(value):.{digits}g}"
 
 
 @dataclass(frozen=True)

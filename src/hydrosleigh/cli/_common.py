@@ -7,6 +7,8 @@ import math
 
 import numpy as np
 
+from .._format import fmt  # noqa: F401 - the subcommands format numbers through _common
+
 
 def jsonable(value):
     """Convert NumPy scalars/arrays and tuples for ``json.dumps``; non-finite floats become ``None``."""
@@ -28,11 +30,3 @@ def jsonable(value):
 
 def dumps(data) -> str:
     return json.dumps(jsonable(data), indent=2, sort_keys=False) + "\n"
-
-
-def fmt(value, digits: int = 6) -> str:
-    if value is None:
-        return "undefined"
-    if isinstance(value, tuple | list):
-        return "(" + ", ".join(fmt(v, digits) for v in value) + ")"
-    return f"{float(value):.{digits}g}"

@@ -32,6 +32,5 @@ def run(args) -> int:
     print(f"hydrosleigh asymptotics: {scenario.source}")
     for key, value in data.items():
         note = f"   [{_FORMULAS[key]}]" if key in _FORMULAS and value is not None else ""
-        shown = value if isinstance(value, str | bool) else fmt(value, 10)
-        print(f"  {key:22s} {shown}{note}")
+        print(f"  {key:22s} {fmt(value, 10)}{note}")
     return 0
