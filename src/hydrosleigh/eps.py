@@ -10,7 +10,9 @@ the multipliers being fixed by the differentiated constraints: with ``N`` the ma
 
 .. math:: (N \\mathbb I^{-1} N^T)\\,\\lambda = -N \\mathbb I^{-1} f .
 
-Without constraints these are the Kirchhoff equations (eq. E:Kirchhoff_1_3D).
+Without constraints these are the Kirchhoff equations (eq. E:Kirchhoff_1_3D). Body-frame forces
+(:mod:`hydrosleigh.forces`: gyroscopic, dissipative, external) add to ``f``; the multipliers then keep the
+constraints exact with the forces included.
 """
 
 from __future__ import annotations
@@ -21,6 +23,7 @@ import numpy as np
 
 from ._validate import finite_vector, symmetric_positive_definite
 from .errors import ConstraintError, HydrosleighError
+from .forces import Force, as_force, total_force, total_power
 from .lie import Algebra, get_algebra
 
 INVARIANT_MEASURE_TOLERANCE = 1e-10
@@ -51,11 +54,14 @@ class EPSSystem:
         Total (body + added) inertia, symmetric positive definite, in the (omega, V) order.
     constraints : sequence of (n,) arrays
         Independent covectors ``nu_i`` (at most ``n - 1``): the body velocity obeys ``<nu_i, xi> = 0``.
+    forces : sequence of :class:`~hydrosleigh.forces.Force` or callables ``f(t, xi)``
+        Body-frame forces and torques added to the right-hand side (see :mod:`hydrosleigh.forces`).
     """
 
     algebra: str | Algebra
     inertia: np.ndarray
     constraints: tuple = ()
+    forces: tuple = ()
     _inverse: np.ndarray = field(init=False, repr=False)
     _nu: np.ndarray = field(init=False, repr=False)
     _gram_inverse: np.ndarray = field(init=False, repr=False)
@@ -84,6 +90,16 @@ class EPSSystem:
         object.__setattr__(self, "_nu", nu)
         gram = nu @ inverse @ nu.T
         object.__setattr__(self, "_gram_inverse", np.linalg.inv(gram) if rows else np.zeros((0, 0)))
+        object.__setattr__(self, "forces", tuple(as_force(f, f"forces[{i}]") for i, f in enumerate(self.forces)))
+
+    @property
+    def conservative(self) -> bool:
+        """True when no force can change the energy (none, or gyroscopic only)."""
+        return not any(force.does_work for force in self.forces)
+
+    def with_forces(self, *forces: Force) -> EPSSystem:
+        """The same system with ``forces`` added to its own."""
+        return EPSSystem(self.algebra, self.inertia, self.constraints, (*self.forces, *forces))
 
     # -- basic maps ---------------------------------------------------------------------------------
     @property
@@ -117,23 +133,33 @@ class EPSSystem:
         return np.asarray(xi, dtype=np.float64) @ self._nu.T
 
     # -- dynamics -----------------------------------------------------------------------------------
-    def _force_and_multipliers(self, mu: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """``ad*_{I^-1 mu} mu`` and the multipliers ``lambda = -G^-1 N I^-1 ad*`` (``G = N I^-1 N^T``)."""
+    def _force_and_multipliers(self, mu: np.ndarray, t=0.0) -> tuple[np.ndarray, np.ndarray]:
+        """``ad*_{I^-1 mu} mu + f(t, xi)`` and the multipliers ``lambda = -G^-1 N I^-1 (ad* + f)``
+        (``G = N I^-1 N^T``)."""
         mu = np.asarray(mu, dtype=np.float64)
-        force = self.algebra.ad_star(self.velocity(mu), mu)
+        xi = self.velocity(mu)
+        force = self.algebra.ad_star(xi, mu)
+        if self.forces:
+            force = force + total_force(self.forces, t, xi)
         return force, -(force @ self._inverse @ self._nu.T) @ self._gram_inverse.T
 
-    def multipliers(self, mu: np.ndarray) -> np.ndarray:
+    def multipliers(self, mu: np.ndarray, t=0.0) -> np.ndarray:
         """The Lagrange multipliers ``lambda`` at ``mu`` (shape ``(..., n_constraints)``)."""
-        return self._force_and_multipliers(mu)[1]
+        return self._force_and_multipliers(mu, t)[1]
 
-    def vector_field(self, mu: np.ndarray) -> np.ndarray:
-        """``mu' = ad*_{I^-1 mu} mu + sum_i lambda_i nu_i``."""
+    def vector_field(self, mu: np.ndarray, t=0.0) -> np.ndarray:
+        """``mu' = ad*_{I^-1 mu} mu + f(t, I^-1 mu) + sum_i lambda_i nu_i``."""
         if not self.constraints:
             mu = np.asarray(mu, dtype=np.float64)
-            return self.algebra.ad_star(self.velocity(mu), mu)
-        force, lam = self._force_and_multipliers(mu)
+            xi = self.velocity(mu)
+            field_ = self.algebra.ad_star(xi, mu)
+            return field_ + total_force(self.forces, t, xi) if self.forces else field_
+        force, lam = self._force_and_multipliers(mu, t)
         return force + lam @ self._nu
+
+    def power(self, mu: np.ndarray, t=0.0) -> np.ndarray:
+        """``dH/dt = <f(t, xi), xi>``: the power of the forces (the constraint reaction does no work)."""
+        return total_power(self.forces, t, self.velocity(mu))
 
     def project(self, mu: np.ndarray, energy: float | None = None) -> np.ndarray:
         """Project ``mu`` onto the constraint subspace (closest in the kinetic metric), then scale it to
@@ -218,4 +244,5 @@ class EPSSystem:
         return cls("se3", inertia, constraints=[np.concatenate([a, np.zeros(3)])])
 
     def __repr__(self) -> str:
-        return f"EPSSystem(algebra={self.algebra.name!r}, constraints={len(self.constraints)})"
+        return (f"EPSSystem(algebra={self.algebra.name!r}, constraints={len(self.constraints)}, "
+                f"forces={len(self.forces)})")

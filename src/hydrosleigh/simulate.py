@@ -96,10 +96,10 @@ def _state_layout(system):
     dim = system.dim
     if system.algebra.name == "se2":
 
-        def rhs(_t, y):
+        def rhs(t, y):
             mu = y[:3]
             xi = system.velocity(mu)
-            return np.concatenate([system.vector_field(mu), se2.reconstruction_rhs(y[3:6], xi)])
+            return np.concatenate([system.vector_field(mu, t), se2.reconstruction_rhs(y[3:6], xi)])
 
         def initial(mu0, orientation0, position0):
             return np.concatenate([mu0, [orientation0], position0])
@@ -112,12 +112,12 @@ def _state_layout(system):
 
         return rhs, initial, split, tidy
 
-    def rhs(_t, y):
+    def rhs(t, y):
         mu = y[:dim]
         xi = system.velocity(mu)
         rotation = y[6:15].reshape(3, 3)
         d_rotation, d_position = se3.reconstruction_rhs(rotation, xi)
-        return np.concatenate([system.vector_field(mu), d_rotation.ravel(), d_position])
+        return np.concatenate([system.vector_field(mu, t), d_rotation.ravel(), d_position])
 
     def initial(mu0, orientation0, position0):
         return np.concatenate([mu0, np.asarray(orientation0, dtype=np.float64).ravel(), position0])
@@ -204,7 +204,9 @@ def integrate(
         SciPy ``solve_ivp`` method and tolerances.
     project : bool
         After each step, project the momentum back onto the constraint subspace and the initial energy
-        level (explicit Runge--Kutta methods only), and the rotation back onto SO(3).
+        level (explicit Runge--Kutta methods only), and the rotation back onto SO(3). With forces that do
+        work (``system.conservative`` false) the energy is not conserved and only the constraint and the
+        rotation are projected.
     max_steps : int
         Bound on the steps in each direction of time; a grid that would need more is refused early.
     """
@@ -226,12 +228,13 @@ def integrate(
     y0 = initial(mu0, orientation0, np.asarray(position0, dtype=np.float64))
     energy0 = float(system.energy(mu0))
     dim = system.dim
+    conservative = system.conservative
     projector = None
     if project:
 
         def projector(y):
             y = tidy(y)
-            y[:dim] = system.project(y[:dim], energy0)
+            y[:dim] = system.project(y[:dim], energy0 if conservative else None)
             return y
 
     if isinstance(max_steps, bool) or not isinstance(max_steps, int | np.integer) or max_steps < 1:
@@ -246,7 +249,7 @@ def integrate(
         t=t,
         xi=xi,
         mu=mu,
-        multipliers=system.multipliers(mu),
+        multipliers=system.multipliers(mu, t),
         orientation=orientation,
         position=position,
         energy=system.energy(mu),
