@@ -59,3 +59,14 @@ def test_sampled_force_interpolates_and_bad_forces_are_refused():
         LinearDamping([-1.0, 0.0, 0.0])
     with pytest.raises(HydrosleighError, match="forces\\[0\\]"):
         hs.EPSSystem("se2", np.eye(3), forces=[3.0])
+
+
+def test_trajectory_kinds_have_their_own_names_only():
+    planar = hs.EPSSystem.planar_sleigh(SLEIGH).simulate([0.3, -1.0, 0.0], np.linspace(0.0, 1.0, 5))
+    assert isinstance(planar, hs.PlanarTrajectory)
+    np.testing.assert_array_equal(planar.omega, planar.xi[:, 0])
+    spatial = hs.EPSSystem("se3", np.eye(6)).simulate(np.arange(1.0, 7.0), np.linspace(0.0, 1.0, 5))
+    assert isinstance(spatial, hs.SpatialTrajectory)
+    assert spatial.omega.shape == (5, 3) and spatial.V.shape == (5, 3)
+    for planar_name in ("v1", "v2", "phi", "x", "y"):
+        assert not hasattr(spatial, planar_name)

@@ -5,6 +5,7 @@ se(2)* and se(3)*, and added-inertia tensors of arbitrary shapes.
 """
 
 from . import shapes
+from ._types import PlanarTrajectory, SpatialTrajectory, Trajectory
 from .eps import EPSSystem
 from .errors import (
     ConstraintError,
@@ -15,7 +16,6 @@ from .errors import (
     ShapeError,
 )
 from .inertia.added import added_inertia
-from .simulate import Trajectory
 from .sleigh import EllipticSleigh, PlanarInertia, PlanarSleigh, RigidSleigh
 
 __version__ = "0.1.0"
@@ -29,6 +29,8 @@ __all__ = [
     "PlanarInertia",
     "PlanarSleigh",
     "Trajectory",
+    "PlanarTrajectory",
+    "SpatialTrajectory",
     "HydrosleighError",
     "InertiaError",
     "ConstraintError",

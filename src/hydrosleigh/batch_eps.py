@@ -19,10 +19,10 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.integrate._ivp import dop853_coefficients as _dop  # the DOP853 tableau SciPy itself uses
 
+from ._types import Trajectory, make_trajectory
 from ._validate import finite_float, time_grid
 from .errors import ConstraintError, HydrosleighError
 from .lie import se2, se3
-from .simulate import Trajectory
 
 _STAGES = _dop.N_STAGES
 _A, _B, _C = _dop.A[:_STAGES, :_STAGES], _dop.B, _dop.C[:_STAGES]
@@ -75,7 +75,7 @@ class BatchEPSResult:
 
     def trajectory(self, i: int) -> Trajectory:
         """The ``i``-th motion as a :class:`hydrosleigh.Trajectory`."""
-        return Trajectory(t=self.t, xi=self.xi[i], mu=self.mu[i], multipliers=self.multipliers[i],
+        return make_trajectory(t=self.t, xi=self.xi[i], mu=self.mu[i], multipliers=self.multipliers[i],
                           orientation=self.orientation[i], position=self.position[i], energy=self.energy[i],
                           constraint_residual=self.constraint_residual[i], method=self.method)
 

@@ -1,4 +1,4 @@
-"""The Trajectory type and the numerical integration of EPS systems with reconstruction.
+"""The numerical integration of EPS systems with reconstruction.
 
 The momentum equations of :class:`~hydrosleigh.eps.EPSSystem` are integrated together with the
 reconstruction ``g^-1 g' = hat(xi)`` (eq. E:Reconstruction_Equations; in the plane
@@ -9,86 +9,16 @@ integrating backwards.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 import scipy.integrate
 
+from ._types import Trajectory, make_trajectory
 from ._validate import finite_float, time_grid
 from .errors import HydrosleighError
 from .lie import se2, se3
 
 _PROJECTABLE = ("RK23", "RK45", "DOP853")
 _METHODS = ("RK23", "RK45", "DOP853", "Radau", "BDF", "LSODA")
-
-
-@dataclass(frozen=True, eq=False)
-class Trajectory:
-    """Samples of a motion at the times ``t``.
-
-    Attributes
-    ----------
-    t : (N,) array
-    xi, mu : (N, dim) arrays
-        Body velocities and momenta.
-    multipliers : (N, n_constraints) array
-        The Lagrange multipliers (the constraint reaction).
-    orientation : (N,) array of angles ``phi`` (se(2)) or (N, 3, 3) rotation matrices body -> space (se(3)).
-    position : (N, 2) or (N, 3) array
-        Spatial coordinates of the body frame's origin.
-    energy : (N,) array
-    constraint_residual : (N, n_constraints) array of ``<nu_i, xi>``.
-    method : str
-        How the samples were computed ("exact" or the SciPy method's name).
-    """
-
-    t: np.ndarray
-    xi: np.ndarray
-    mu: np.ndarray
-    multipliers: np.ndarray
-    orientation: np.ndarray
-    position: np.ndarray
-    energy: np.ndarray
-    constraint_residual: np.ndarray
-    method: str
-
-    # planar names of DESIGN.md
-    @property
-    def omega(self) -> np.ndarray:
-        return self.xi[:, 0] if self.xi.shape[1] == 3 else self.xi[:, :3]
-
-    @property
-    def v1(self) -> np.ndarray:
-        return self.xi[:, 1]
-
-    @property
-    def v2(self) -> np.ndarray:
-        return self.xi[:, 2]
-
-    @property
-    def phi(self) -> np.ndarray:
-        if self.orientation.ndim != 1:
-            raise AttributeError("phi is defined for planar trajectories only; use orientation")
-        return self.orientation
-
-    @property
-    def x(self) -> np.ndarray:
-        return self.position[:, 0]
-
-    @property
-    def y(self) -> np.ndarray:
-        return self.position[:, 1]
-
-    @property
-    def energy_drift(self) -> float:
-        """Largest relative deviation of the energy from its value at the first sample."""
-        reference = self.energy[0]
-        scale = abs(reference) if reference != 0.0 else 1.0
-        return float(np.max(np.abs(self.energy - reference)) / scale)
-
-    @property
-    def max_constraint_residual(self) -> float:
-        return float(np.max(np.abs(self.constraint_residual))) if self.constraint_residual.size else 0.0
 
 
 def _state_layout(system):
@@ -245,7 +175,7 @@ def integrate(
     states = np.concatenate([backward, at_zero, forward])
     mu, orientation, position = split(states)
     xi = system.velocity(mu)
-    return Trajectory(
+    return make_trajectory(
         t=t,
         xi=xi,
         mu=mu,

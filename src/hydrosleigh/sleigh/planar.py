@@ -7,9 +7,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._types import PlanarTrajectory
 from .._validate import finite_float, time_grid
 from ..errors import HydrosleighError
-from ..simulate import Trajectory
 from .asymptotics import Asymptotics, asymptotic_data, has_invariant_measure
 from .explicit import TRANSITION, ExplicitSolution, explicit_solution
 from .planar_inertia import PlanarInertia
@@ -108,7 +108,7 @@ class PlanarSleigh:
 
         return EPSSystem.planar_sleigh(self.inertia.matrix)
 
-    def trajectory(self, omega0, v10, t, phi0=0.0, x0=0.0, y0=0.0, method="exact", **options) -> Trajectory:
+    def trajectory(self, omega0, v10, t, phi0=0.0, x0=0.0, y0=0.0, method="exact", **options) -> PlanarTrajectory:
         """The motion sampled at ``t`` from the state at ``t = 0``.
 
         ``method="exact"`` uses the explicit solution and quadrature (positions exact to ~1e-12 of the
@@ -131,7 +131,7 @@ class PlanarSleigh:
         xi = np.stack([omega, v1, np.zeros_like(omega)], axis=1)
         engine = self._engine
         mu = engine.momentum(xi)
-        return Trajectory(
+        return PlanarTrajectory(
             t=t, xi=xi, mu=mu, multipliers=engine.multipliers(mu), orientation=phi,
             position=np.stack([x, y], axis=1), energy=np.full(t.shape, sol.energy),
             constraint_residual=np.zeros((t.size, 1)), method="exact",
