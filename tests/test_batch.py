@@ -295,3 +295,39 @@ def test_without_numba(monkeypatch):
             0.3, -1.0, np.linspace(-1.0, 1.0, 5)).x, atol=1e-12)
     finally:
         trajectory.numba_available.cache_clear()
+
+
+def test_batch_asymptotics_against_independent_integration():
+    """Batch fields against the EPS engine (DOP853, rtol 1e-12), not against the single-case code.
+
+    For Z != 0: the limit centres are the positions of C = P + (L1/Z) (sin phi, -cos phi) at |T| = 45
+    (Proposition 4.1 of [1]; C is frozen there to 1e-18), their distance is Theorem 4.2's, and on each
+    limit circle |P - centre| is the radius. For Z = 0 the turning angle is the integrated change of phi.
+    The energy is 1/2 xi^T I xi of the initial velocity. Tolerances: 1e-8 of the length scale, 1e-9 of angles.
+    """
+    cases = [(BASE, 0.3, -1.0), (CASES[5], -1.0, 3.0), (CASES[6], 2.0, 0.5), (CASES[1], 0.2, 1.0)]
+    for c, w, v in cases:
+        I = hs.PlanarInertia(**c)
+        data = batch.asymptotics(I.matrix[None], [w], [v])
+        system = hs.EPSSystem.planar_sleigh(I.matrix)
+        assert float(data["energy"][0]) == pytest.approx(0.5 * np.array([w, v, 0.0]) @ I.matrix @ [w, v, 0.0],
+                                                         rel=1e-13)
+        # integrate far enough both ways that the transition is over (|A t| >= 45 beyond the centre)
+        A = float(data["A"][0])
+        centre_t = float(-data["tau0"][0] / A) if "tau0" in data else hs.PlanarSleigh(I).solution(w, v).time_shift
+        t = np.array([centre_t - 45.0 / A, 0.0, centre_t + 45.0 / A])
+        run = system.simulate([w, v, 0.0], np.unique(t), rtol=1e-12, atol=1e-14)
+        if c["Z"] == 0.0:
+            assert float(data["turning_angle"][0]) == pytest.approx(run.phi[-1] - run.phi[0], rel=1e-9)
+            continue
+        offset = c["L1"] / c["Z"]
+        cx = run.x + offset * np.sin(run.phi)
+        cy = run.y - offset * np.cos(run.phi)
+        scale = abs(offset)
+        past = np.array([data["past_center_x"][0], data["past_center_y"][0]])
+        future = np.array([data["limit_center_x"][0], data["limit_center_y"][0]])
+        np.testing.assert_allclose(past, [cx[0], cy[0]], atol=1e-8 * scale)
+        np.testing.assert_allclose(future, [cx[-1], cy[-1]], atol=1e-8 * scale)
+        assert float(data["center_distance"][0]) == pytest.approx(np.hypot(cx[-1] - cx[0], cy[-1] - cy[0]), rel=1e-7)
+        assert float(data["radius"][0]) == pytest.approx(np.hypot(run.x[-1] - future[0], run.y[-1] - future[1]),
+                                                         rel=1e-8)

@@ -174,14 +174,49 @@ def test_suslov_measure_iff_axis_is_eigenvector(rng):
         assert EPSSystem.suslov(inertia, eigenvector).invariant_measure().exists
 
 
-def test_inv_measure_matches_paper_component_form(rng):
-    """eq. (E:inv-measure-cond): (a x U + F x W, F x U) with (U, W) = I^-1 (a, F)."""
+def test_se3_ad_star_matches_paper_component_form(rng):
+    """eq. (13) of [1]: ad*_{(U, W)} (a, F) = (a x U + F x W, F x U) with (U, W) = I^-1 (a, F)."""
     inertia = random_spd(rng, 6)
     nu = rng.normal(size=6)
     U, W = np.split(np.linalg.solve(inertia, nu), 2)
     a, F = np.split(nu, 2)
     paper = np.concatenate([np.cross(a, U) + np.cross(F, W), np.cross(F, U)])
     assert np.allclose(se3.ad_star(np.r_[U, W], nu), paper, atol=1e-13)
+
+
+def _paper_measure_residual(inertia, nu):
+    """Jovanovic's test in the component form of eq. (13) of [1], written out here independently:
+    the part of (a x U + F x W, F x U) orthogonal to nu, relative to |I^-1 nu| |nu| (T = 0: SE(3) is
+    unimodular)."""
+    U, W = np.split(np.linalg.solve(inertia, nu), 2)
+    a, F = np.split(nu, 2)
+    image = np.concatenate([np.cross(a, U) + np.cross(F, W), np.cross(F, U)])
+    orthogonal = image - (image @ nu) / (nu @ nu) * nu
+    return np.linalg.norm(orthogonal) / (np.linalg.norm(np.r_[U, W]) * np.linalg.norm(nu))
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_invariant_measure_with_fully_coupled_inertia_matches_component_form(seed):
+    """Fully coupled 6x6 tensors (K != 0), where the order of ad*'s arguments matters: the library's
+    residual equals the component form's (1e-10 relative) and the verdict follows it."""
+    rng = np.random.default_rng(700 + seed)
+    inertia = random_spd(rng, 6)
+    nu = rng.normal(size=6)
+    result = EPSSystem("se3", inertia, constraints=[nu]).invariant_measure()
+    expected = _paper_measure_residual(inertia, nu)
+    assert result.residual == pytest.approx(expected, rel=1e-10)
+    assert result.exists == (expected <= result.tolerance)
+
+
+def test_underwater_sleigh_with_coupled_inverse_inertia_has_no_measure():
+    """I^-1 = 1 + 0.3 (e0 e5^T + e5 e0^T), fin F = e_z: U = (0.3, 0, 0), W = e_z, so the component form
+    gives (0, 0, 0, 0, 0.3, 0), not parallel to nu = e5: no invariant measure (residual 0.3/sqrt(1.09))."""
+    inverse = np.eye(6)
+    inverse[0, 5] = inverse[5, 0] = 0.3
+    system = EPSSystem.underwater_sleigh(np.linalg.inv(inverse), [0.0, 0.0, 1.0])
+    result = system.invariant_measure()
+    assert not result.exists
+    assert result.residual == pytest.approx(0.3 / np.sqrt(1.09), rel=1e-12)
 
 
 def test_invariant_measure_needs_one_constraint():
@@ -208,11 +243,9 @@ def _divergence(system, basis, mu):
     xi = system.velocity(mu)
     total = 0.0
     for e in basis:
-        step = system.momentum(e)
         plus = system.velocity(system.vector_field(system.momentum(xi + h * e)))
         minus = system.velocity(system.vector_field(system.momentum(xi - h * e)))
         total += e @ (plus - minus) / (2 * h) / (e @ e)
-        del step
     return total
 
 

@@ -75,4 +75,5 @@ def test_panel_method_matches_the_rotated_off_centre_closed_form(theta, centre):
     panel = panel_added_inertia(ellipse_points(A, B, 800, centre, -theta), rho)
     assert np.allclose(panel, closed, atol=1e-2 * np.max(np.abs(closed)))
     sleigh = EllipticSleigh(semi_axes=(A, B), mass=1.0, inertia=1.0, blade_angle=theta, center=centre, density=rho)
-    assert np.allclose(sleigh.added_inertia(), closed, atol=1e-14)
+    # the sleigh's own added inertia against the panel solve, not against the function it calls
+    assert np.allclose(sleigh.added_inertia(), panel, atol=1e-2 * np.max(np.abs(closed)))

@@ -6,7 +6,7 @@ import pytest
 from hydrosleigh import EllipticSleigh, PlanarInertia, PlanarSleigh
 from hydrosleigh.sleigh import center_distance
 
-from hydro_testing import random_spd
+from hydro_testing import lagrange_dalembert_planar, random_spd
 
 
 def engine_limits(sleigh, omega0, v10, span_T=45.0):
@@ -106,16 +106,37 @@ def test_hamiltonian_with_the_remark_bracket(rng):
         assert sleigh.poisson_bracket(grad_h, grad_h, omega, v1) == 0.0
 
 
-def test_hamiltonian_bracket_jacobi_sympy():
-    """The bracket satisfies the Jacobi identity (symbolically; any 2D bracket f(x) dx^dy does)."""
+def test_library_bracket_is_a_poisson_bracket_sympy():
+    """The library's bracket (the Remark of section 3 of [1]) evaluated on sympy expressions: it is
+    antisymmetric, Leibniz and satisfies the Jacobi identity, and {x, H} with H = 1/2 xi^T I xi is the
+    reduced field of eq. (16) derived independently by Lagrange--d'Alembert (hydro_testing)."""
     import sympy as sp
 
-    w, v, L1, Z, D = sp.symbols("omega v1 L1 Z D")
-    f = -(L1 * w + Z * v) / D
-    bracket = lambda F, G: f * (sp.diff(F, w) * sp.diff(G, v) - sp.diff(F, v) * sp.diff(G, w))  # noqa: E731
+    sleigh = PlanarSleigh(PlanarInertia(J=5.0, L1=1.5, L2=0.9, M=6.1, N=14.2, Z=4.4))
+    w, v = sp.symbols("omega v1")
+
+    def bracket(F, G):
+        return sleigh.poisson_bracket((sp.diff(F, w), sp.diff(F, v)), (sp.diff(G, w), sp.diff(G, v)), w, v)
+
     F, G, H = w**2 * v, sp.sin(v) + w, w * v**3
-    jacobi = bracket(F, bracket(G, H)) + bracket(G, bracket(H, F)) + bracket(H, bracket(F, G))
-    assert sp.simplify(jacobi) == 0
+    identities = [
+        bracket(F, G) + bracket(G, F),
+        bracket(F * G, H) - F * bracket(G, H) - G * bracket(F, H),
+        bracket(F, bracket(G, H)) + bracket(G, bracket(H, F)) + bracket(H, bracket(F, G)),
+    ]
+    # the tensor's entries are floats: the identities hold to rounding (1e-12 at points of size 1)
+    for expression in identities:
+        for point in [(0.3, -1.2), (1.1, 0.4), (-0.7, 2.0)]:
+            assert abs(float(expression.subs({w: point[0], v: point[1]}))) < 1e-12
+    I = sleigh.inertia
+    energy = sp.Rational(1, 2) * (I.J * w**2 - 2 * I.L2 * w * v + I.M * v**2)
+    lad = lagrange_dalembert_planar(I.matrix)
+    for omega0, v10 in [(0.3, -1.0), (-2.0, 0.7)]:
+        at = {w: omega0, v: v10}
+        got = [float(bracket(w, energy).subs(at)), float(bracket(v, energy).subs(at))]
+        # at phi = 0 with v2 = 0: omega' = phi'' and v1' = x''
+        xdd, _, phidd = lad([0.0, 0.0, 0.0, v10, 0.0, omega0])[3:6]
+        np.testing.assert_allclose(got, [phidd, xdd], rtol=1e-10)
 
 
 def classical(m, inertia, a, b=0.3):
@@ -166,6 +187,8 @@ def test_balanced_elliptic_sleigh_prediction():
 def test_invariant_measure_flag():
     assert PlanarSleigh(PlanarInertia(J=3, L1=0, L2=0.4, M=2, N=2.5, Z=0)).asymptotics().has_invariant_measure
     assert not PlanarSleigh(PlanarInertia(J=3, L1=0.1, L2=0.4, M=2, N=2.5, Z=0)).asymptotics().has_invariant_measure
+    # L1 = 0 with Z != 0: no measure either (the criterion needs both zero; Proposition of section 3 of [1])
+    assert not PlanarSleigh(PlanarInertia(J=3, L1=0, L2=0.4, M=2, N=2.5, Z=0.3)).asymptotics().has_invariant_measure
 
 
 @pytest.mark.parametrize("side", [1.0, -1.0])

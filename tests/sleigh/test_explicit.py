@@ -165,3 +165,26 @@ def test_energy_is_conserved_and_field_satisfied(seed, omega0, v10, t):
     field = sleigh.reduced_rhs(omega, v1)
     scale = max(sol.A, 1e-12) ** 2 * 10 + 1e-300
     assert abs(d_omega - field[0]) <= 1e-6 * scale and abs(d_v1 - field[1]) <= 1e-6 * scale
+
+
+@pytest.mark.parametrize("omega0,v10", [(0.3, -1.0), (-1.0, 3.0), (2.0, 0.5)])
+def test_time_shift_is_the_turning_point_of_the_integrated_motion(omega0, v10):
+    """The transition's centre, independently of the closed form: along the integrated motion the
+    distance to the line of equilibria, |L1 omega + Z v1| = A |L1 c1 + Z c2| sech T (eq. (20) of [1]),
+    is largest at T = 0. Its maximum is located on a fine numerical grid (DOP853, rtol 1e-12) and refined
+    by a parabola; it must be the time shift to 1e-6 of the time scale 1/A."""
+    from hydrosleigh import EPSSystem
+
+    inertia = PlanarInertia(J=5.0, L1=1.5, L2=0.9, M=6.1, N=14.2, Z=4.4)
+    sol = PlanarSleigh(inertia).solution(omega0, v10)
+    scale = 1.0 / sol.A
+    t = np.linspace(sol.time_shift - 3 * scale, sol.time_shift + 3 * scale, 2001)
+    t = np.unique(np.append(t, 0.0))
+    run = EPSSystem.planar_sleigh(inertia.matrix).simulate([omega0, v10, 0.0], t, rtol=1e-12, atol=1e-14)
+    distance = np.abs(inertia.L1 * run.omega + inertia.Z * run.v1)
+    k = int(np.argmax(distance))
+    y0, y1, y2 = distance[k - 1:k + 2]
+    h = t[k + 1] - t[k]
+    peak = t[k] + 0.5 * h * (y0 - y2) / (y0 - 2 * y1 + y2)
+    assert peak == pytest.approx(sol.time_shift, abs=1e-6 * scale)
+    assert np.tanh(sol.A * sol.time_shift + sol.tau0) == pytest.approx(0.0, abs=1e-14)

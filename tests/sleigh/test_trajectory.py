@@ -82,6 +82,30 @@ def test_classical_far_out_straight_lines():
     assert np.allclose(exact.x, numeric.x, atol=1e-8) and np.allclose(exact.y, numeric.y, atol=1e-8)
 
 
+@pytest.mark.parametrize("side", [-1.0, 1.0])
+def test_classical_far_out_follows_the_limit_lines_on_both_sides(side):
+    """Z = 0, far past and far future: each unit of ``T`` moves P by ``beta`` along the limit direction.
+
+    Independent reference: on the limit lines ``v1 -> side * A beta`` (eq. (20) of [1] with ``tanh T ->
+    +-1``) and ``phi`` is constant, so the step over ``1/A`` is ``side * beta (cos phi, sin phi)``.
+    """
+    sleigh = PlanarSleigh(PlanarInertia(J=2.0 + 2.0 * 1.09, L1=2.0, L2=0.6, M=2.0, N=2.0, Z=0.0))
+    sol = sleigh.solution(0.2, 1.0)
+    t = sol.time_shift + side * np.array([1e6, 1e6 + 1.0]) / sol.A
+    t = np.sort(t)
+    traj = sleigh.trajectory(0.2, 1.0, t)
+    phi_limit = traj.phi[0]
+    assert traj.phi[1] == pytest.approx(phi_limit, abs=1e-12)
+    step = np.array([np.diff(traj.x)[0], np.diff(traj.y)[0]])
+    expected = side * sol.beta * np.array([np.cos(phi_limit), np.sin(phi_limit)])
+    np.testing.assert_allclose(step, expected, rtol=1e-9, atol=1e-9 * abs(sol.beta))
+    # the far point lies on the line through the sample at |T| = 60 with that direction
+    near = sleigh.trajectory(0.2, 1.0, [sol.time_shift + side * 60.0 / sol.A])
+    offset = np.array([traj.x[0] - near.x[0], traj.y[0] - near.y[0]])
+    normal = np.array([-np.sin(phi_limit), np.cos(phi_limit)])
+    assert abs(offset @ normal) < 1e-6 * np.linalg.norm(offset)
+
+
 def test_trajectory_fields_and_multipliers(rng):
     sleigh = PlanarSleigh(random_spd(rng, 3))
     t = np.linspace(-3, 3, 7)
