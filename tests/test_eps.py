@@ -20,6 +20,9 @@ def test_rejects_bad_inertia():
         EPSSystem("se2", np.array([[1.0, 0.5, 0], [0, 1, 0], [0, 0, 1]]))
     with pytest.raises(InertiaError, match="not positive definite"):
         EPSSystem("se2", np.diag([1.0, -1.0, 1.0]))
+    for singular in (np.diag([1.0, 0.0, 1.0]), np.diag([1.0, 1e-13, 1.0])):  # semidefinite, or nearly
+        with pytest.raises(InertiaError, match="not positive definite"):
+            EPSSystem("se2", singular)
     with pytest.raises(InertiaError, match="finite"):
         EPSSystem("se2", np.diag([1.0, np.nan, 1.0]))
     with pytest.raises(HydrosleighError, match="algebra"):

@@ -70,3 +70,13 @@ def test_trajectory_kinds_have_their_own_names_only():
     assert spatial.omega.shape == (5, 3) and spatial.V.shape == (5, 3)
     for planar_name in ("v1", "v2", "phi", "x", "y"):
         assert not hasattr(spatial, planar_name)
+
+
+def test_linear_damping_against_its_closed_form():
+    """A free body with no rotation and a loss c on v1: m v1' = -c v1, so v1 = v0 exp(-c t / m) (1e-10)."""
+    mass, c = 2.0, 0.5
+    system = hs.EPSSystem("se2", np.diag([1.0, mass, 3.0]), forces=[LinearDamping([0.0, c, 0.0])])
+    t = np.linspace(0.0, 4.0, 9)
+    run = system.simulate([0.0, 1.5, 0.0], t, rtol=1e-12, atol=1e-14)
+    np.testing.assert_allclose(run.v1, 1.5 * np.exp(-c * t / mass), rtol=1e-10)
+    assert np.all(system.power(run.mu, run.t) <= 0.0)
