@@ -24,11 +24,12 @@ class Block:
 
 
 def _dedent_rst(body: str) -> str:
+    """The directive's content: its indented lines without the leading ``:option:`` lines."""
     lines = body.splitlines()
-    body_lines = [line for line in lines if line.strip() and not line.lstrip().startswith(":")]
-    indent = min(len(line) - len(line.lstrip()) for line in body_lines)
-    kept = [line[indent:] for line in lines if not (line.strip().startswith(":") and line.startswith(" " * indent + ":"))]
-    return "\n".join(kept).strip("\n") + "\n"
+    while lines and lines[0].strip().startswith(":"):
+        lines.pop(0)
+    indent = min(len(line) - len(line.lstrip()) for line in lines if line.strip())
+    return "\n".join(line[indent:] for line in lines).strip("\n") + "\n"
 
 
 def code_blocks(path: Path, language: str | None = None) -> list[Block]:
