@@ -1,0 +1,164 @@
+"""The planar hydrodynamic Chaplygin sleigh with circulation (the model of issue 11).
+
+A circulation ``Gamma`` (counterclockwise positive) around the profile in a fluid of density ``rho`` adds
+the Kutta--Joukowski force ``kappa e3 x V_C`` (``kappa = rho Gamma``) at the profile's conformal centre C
+(Chaplygin; Lamb, *Hydrodynamics*; [3]). In the momentum form of the EPS equations it is the gyroscopic
+covector ``S xi`` of :func:`hydrosleigh.kernels.circulation.gyroscopic_matrix`:
+
+.. math::
+    \\dot k = v_2p_1 - v_1p_2 + \\kappa(c_1v_1 + c_2v_2), \\quad
+    \\dot p_1 = \\omega p_2 - \\kappa(v_2 + \\omega c_1), \\quad
+    \\dot p_2 = -\\omega p_1 + \\kappa(v_1 - \\omega c_2) + \\lambda ,
+
+and with the blade constraint ``v2 = 0`` the reduced equations, the shifted line of equilibria, the
+critical energy and the explicit motion of :mod:`hydrosleigh.kernels.circulation` follow. The derivation
+is checked in ``tests/circulation`` against a Lagrange--d'Alembert derivation (sympy) with the extra
+generalised force and against the generic EPS engine with :class:`~hydrosleigh.forces.GyroscopicForce`.
+
+References
+----------
+.. [1] Yu. N. Fedorov and L. C. Garcia-Naranjo, "The hydrodynamic Chaplygin sleigh",
+   J. Phys. A: Math. Theor. 43 (2010) 434013, arXiv:1004.4484.
+.. [2] Yu. N. Fedorov, L. C. Garcia-Naranjo and J. Vankerschaver, "The motion of the 2D hydrodynamic
+   Chaplygin sleigh in the presence of circulation", Discrete Contin. Dyn. Syst. A 33 (2013) 4017-4040,
+   arXiv:1201.5054.
+.. [3] J. Vankerschaver, E. Kanso and J. E. Marsden, "The dynamics of a rigid body in potential flow
+   with circulation", Regul. Chaotic Dyn. 15 (2010) 606-629, arXiv:1003.0080.
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+
+import numpy as np
+
+from .._validate import finite_float, finite_vector
+from ..eps import EPSSystem
+from ..forces import GyroscopicForce
+from ..kernels import circulation as kc
+from ..sleigh.planar_inertia import PlanarInertia
+
+__all__ = ["CirculationSleigh", "circulatory_force", "chaplygin_lamb_body", "conformal_center_value"]
+
+
+def conformal_center_value(value, name: str = "conformal_center") -> tuple[float, float]:
+    """``value`` as two finite floats, or an error naming ``name``."""
+    centre = finite_vector(value, name, 2)
+    return float(centre[0]), float(centre[1])
+
+
+def circulatory_force(circulation: float, density: float = 1.0, conformal_center=(0.0, 0.0)) -> GyroscopicForce:
+    """The Kutta--Joukowski force ``rho Gamma e3 x V_C`` at the conformal centre, as a gyroscopic force
+    on se(2) (matrix of :func:`hydrosleigh.kernels.circulation.gyroscopic_matrix`)."""
+    kappa = finite_float(density, "density", nonnegative=True) * finite_float(circulation, "circulation")
+    c1, c2 = conformal_center_value(conformal_center)
+    return GyroscopicForce(kc.gyroscopic_matrix(kappa, c1, c2))
+
+
+def chaplygin_lamb_body(inertia, circulation: float, density: float = 1.0, conformal_center=(0.0, 0.0)) -> EPSSystem:
+    """The unconstrained planar body with circulation (the Chaplygin--Lamb equations): se(2), total
+    tensor ``inertia`` about the body origin, the circulatory force of :func:`circulatory_force`."""
+    return EPSSystem("se2", inertia, forces=[circulatory_force(circulation, density, conformal_center)])
+
+
+@dataclass(frozen=True)
+class CirculationSleigh:
+    """The reduced sleigh with circulation ``Gamma`` in a fluid of density ``rho``.
+
+    Parameters
+    ----------
+    inertia : PlanarInertia or (3, 3) array
+        Total tensor about the contact point P in blade axes (section 3 of [1]).
+    circulation : float
+        ``Gamma``, counterclockwise positive.
+    density : float
+        ``rho``; ``kappa = rho Gamma``.
+    conformal_center : (c1, c2)
+        Body coordinates of the profile's conformal centre C relative to P, in blade axes.
+    """
+
+    inertia: PlanarInertia
+    circulation: float = 0.0
+    density: float = 1.0
+    conformal_center: tuple = (0.0, 0.0)
+
+    def __post_init__(self):
+        if not isinstance(self.inertia, PlanarInertia):
+            object.__setattr__(self, "inertia", PlanarInertia.from_matrix(self.inertia))
+        object.__setattr__(self, "circulation", finite_float(self.circulation, "circulation"))
+        object.__setattr__(self, "density", finite_float(self.density, "density", nonnegative=True))
+        object.__setattr__(self, "conformal_center", conformal_center_value(self.conformal_center))
+
+    # -- parameters ---------------------------------------------------------------------------------
+    @property
+    def kappa(self) -> float:
+        """``kappa = rho Gamma``."""
+        return self.density * self.circulation
+
+    @property
+    def chi(self) -> float:
+        """``chi = kappa c1``: the shift of the line of equilibria (``c2`` does not enter the motion)."""
+        return self.kappa * self.conformal_center[0]
+
+    def _constants(self):
+        I = self.inertia
+        return I.J, I.L1, I.L2, I.M, I.Z
+
+    # -- reduced equations ---------------------------------------------------------------------------
+    def reduced_rhs(self, omega, v1):
+        """The reduced equations (:func:`hydrosleigh.kernels.circulation.reduced_rhs`)."""
+        return kc.reduced_rhs(*self._constants(), self.chi, np.asarray(omega, dtype=np.float64),
+                              np.asarray(v1, dtype=np.float64))
+
+    def energy(self, omega, v1):
+        """``H = (J omega^2 - 2 L2 omega v1 + M v1^2)/2``, a first integral with circulation too."""
+        I = self.inertia
+        return kc.energy(I.J, I.L2, I.M, np.asarray(omega, dtype=np.float64), np.asarray(v1, dtype=np.float64))
+
+    @property
+    def critical_energy(self) -> float:
+        """``H_c = D chi^2 / (2E)`` (``inf`` when ``E = 0``, ``chi != 0``)."""
+        return float(kc.critical_energy(*self._constants(), self.chi))
+
+    def equilibrium_line(self, s):
+        """Points ``tangent + s (-Z, L1)`` of the shifted line ``L1 omega + Z v1 = kappa c1``.
+
+        ``tangent`` is :func:`~hydrosleigh.kernels.circulation.tangent_point` (the origin when
+        ``chi = 0``); ``s > 0`` is stable, with eigenvalue ``-s E/D`` (:meth:`equilibrium_eigenvalue`).
+        """
+        I = self.inertia
+        s = np.asarray(s, dtype=np.float64)
+        w0, v0 = kc.tangent_point(*self._constants(), self.chi) if self.chi != 0.0 else (0.0, 0.0)
+        return w0 - I.Z * s, v0 + I.L1 * s
+
+    def linearization(self, s) -> np.ndarray:
+        """Jacobian of the reduced field at the equilibrium ``equilibrium_line(s)``:
+        ``(1/D) (L2 omega - M v1, J omega - L2 v1)^T (L1, Z)``."""
+        I = self.inertia
+        omega, v1 = self.equilibrium_line(s)
+        rows = np.array([I.L2 * omega - I.M * v1, I.J * omega - I.L2 * v1]) / I.D
+        return np.outer(rows, [I.L1, I.Z])
+
+    def equilibrium_eigenvalue(self, s) -> float:
+        """The nonzero eigenvalue ``-s E/D`` at ``equilibrium_line(s)`` (the trace of
+        :meth:`linearization`; the tangent point contributes ``n^T Omega K x_t / D = 0``)."""
+        return -float(s) * self.inertia.E / self.inertia.D
+
+    # -- the generic engine -------------------------------------------------------------------------
+    @property
+    def force(self) -> GyroscopicForce:
+        """The circulatory force on se(2) (:func:`circulatory_force`)."""
+        return self._force
+
+    @functools.cached_property
+    def _force(self) -> GyroscopicForce:
+        return GyroscopicForce(kc.gyroscopic_matrix(self.kappa, *self.conformal_center))
+
+    def engine(self) -> EPSSystem:
+        """The EPS system: se(2), blade ``v2 = 0``, the circulatory force (its multiplier includes it)."""
+        return self._engine
+
+    @functools.cached_property
+    def _engine(self) -> EPSSystem:
+        return EPSSystem.planar_sleigh(self.inertia.matrix).with_forces(self._force)
