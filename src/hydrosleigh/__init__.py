@@ -16,6 +16,7 @@ from .errors import (
     ShapeError,
 )
 from .inertia.added import added_inertia
+from .models.friction import FrictionSleigh
 from .sleigh import EllipticSleigh, PlanarInertia, PlanarSleigh, RigidSleigh
 
 __version__ = "0.1.0"
@@ -28,6 +29,7 @@ __all__ = [
     "RigidSleigh",
     "PlanarInertia",
     "PlanarSleigh",
+    "FrictionSleigh",
     "Trajectory",
     "PlanarTrajectory",
     "SpatialTrajectory",
