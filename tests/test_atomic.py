@@ -5,7 +5,7 @@ import stat
 
 import pytest
 
-from hydrosleigh._atomic import atomic_path, atomic_write_text
+from hydrosleigh.io.atomic import atomic_path, atomic_write_text
 
 
 def test_replaces_whole_file_with_usual_permissions(tmp_path):

@@ -16,9 +16,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import __version__
-from ._atomic import atomic_write_text
 from ._format import fmt
 from .errors import HydrosleighError
+from .io.atomic import atomic_write_text
 from .sleigh.explicit import TRANSITION
 
 TITLE = "hydrosleigh report"

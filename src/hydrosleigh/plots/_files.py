@@ -5,7 +5,7 @@ from __future__ import annotations
 import io
 from pathlib import Path
 
-from .._atomic import atomic_write_bytes
+from ..io.atomic import atomic_write_bytes
 
 
 def figure_bytes(figure, format: str = "png", dpi: float | None = None) -> bytes:

@@ -6,8 +6,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .._atomic import atomic_path
 from ..errors import HydrosleighError, OptionalDependencyError
+from ..io.atomic import atomic_path
 from ._draw import PATH_COLOR, body_size, draw_body, draw_limit_circles, new_figure, sample_indices, update_body
 
 WRITERS = {".gif": "pillow", ".mp4": "ffmpeg"}

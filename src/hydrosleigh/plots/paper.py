@@ -7,8 +7,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .._atomic import atomic_write_text
 from ..errors import HydrosleighError
+from ..io.atomic import atomic_write_text
 from ..sleigh import EllipticSleigh, PlanarSleigh
 from ..sleigh.explicit import TRANSITION
 from ._files import save_figure

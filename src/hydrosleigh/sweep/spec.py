@@ -79,10 +79,10 @@ from pathlib import Path
 
 import numpy as np
 
-from . import batch
-from ._atomic import atomic_write_bytes, atomic_write_text
-from .errors import HydrosleighError, OptionalDependencyError, ScenarioError
-from .scenario import Scenario, read_toml_file, scenario_from_mapping
+from .. import batch
+from ..errors import HydrosleighError, OptionalDependencyError, ScenarioError
+from ..io.atomic import atomic_write_bytes, atomic_write_text
+from ..io.scenario_reader import Scenario, read_toml_file, scenario_from_mapping
 
 DEFAULT_CHUNK_SIZE = 256
 DEFAULT_SETTLE_TOLERANCE = 1e-3

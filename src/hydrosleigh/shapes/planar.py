@@ -28,8 +28,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._validate import MAX_MAGNITUDE, TOO_LARGE, as_sequence
-from .errors import HydrosleighError, ScenarioError, ShapeError
+from .._validate import MAX_MAGNITUDE, TOO_LARGE, as_sequence
+from ..errors import HydrosleighError, ScenarioError, ShapeError
 
 __all__ = [
     "Ellipse",
