@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from hydrosleigh.errors import ScenarioError, ShapeError
+from hydrosleigh.io import shape_from_mapping
 from hydrosleigh.shapes import (
     Circle,
     Ellipse,
@@ -19,7 +20,6 @@ from hydrosleigh.shapes import (
     Polygon,
     Superellipse,
     lamina_inertia,
-    shape_from_mapping,
 )
 
 CUBE_VERTICES = [(x, y, z) for x in (-1.0, 1.0) for y in (-1.0, 1.0) for z in (-1.0, 1.0)]

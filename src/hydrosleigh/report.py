@@ -21,6 +21,8 @@ from .errors import HydrosleighError
 from .io.atomic import atomic_write_text
 from .sleigh.explicit import TRANSITION
 
+__all__ = ["render_report", "write_report", "verify", "Verification", "FORMULAS", "DISCREPANCIES", "fmt"]
+
 TITLE = "hydrosleigh report"
 
 # (field of Asymptotics, label, formula, where it comes from)

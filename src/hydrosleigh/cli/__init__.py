@@ -14,6 +14,8 @@ import sys
 
 from ..errors import HydrosleighError, OptionalDependencyError
 
+__all__ = ["COMMANDS", "build_parser", "main", "run"]
+
 # Subcommand modules, in the order of `hydrosleigh --help`.
 COMMANDS = ("simulate", "asymptotics", "figures", "animate", "report", "added-inertia", "sweep")
 

@@ -1,6 +1,6 @@
 """``hydrosleigh added-inertia SHAPE.toml [--about X Y [Z]] [--json] [--density RHO]``.
 
-The file holds a ``[shape]`` table (the keys of :func:`hydrosleigh.shapes.shape_from_mapping`) and
+The file holds a ``[shape]`` table (the keys of :func:`hydrosleigh.io.shape_from_mapping`) and
 optionally ``[fluid] density`` (default 1; ``--density`` overrides it); any other table or key is an
 error. The command prints the labelled added-inertia tensor about the body origin (or about ``--about``),
 in body axes, or one JSON object with ``--json``.
@@ -8,16 +8,12 @@ in body axes, or one JSON object with ``--json``.
 
 from __future__ import annotations
 
-import math
-import tomllib
-from pathlib import Path
-
-from ..errors import HydrosleighError, ScenarioError
+from ..errors import HydrosleighError
 from ..inertia.added import added_inertia
-from ..shapes import shape_from_mapping
+from ..io.shape_file import read_shape_file
 from ._common import dumps
 
-_TABLES = ("shape", "fluid")
+__all__ = ["register", "run"]
 
 
 def register(subparsers) -> None:
@@ -35,49 +31,8 @@ def register(subparsers) -> None:
     parser.set_defaults(handler=run)
 
 
-def _read(path: str) -> dict:
-    text = Path(path).read_text(encoding="utf-8")
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise ScenarioError(f"malformed TOML: {exc}", source=path) from exc
-    for key in data:
-        if key not in _TABLES:
-            raise ScenarioError(f"unknown table or key (allowed: {', '.join(_TABLES)})", source=path, field=key)
-    if not isinstance(data.get("shape"), dict):
-        raise ScenarioError("missing: a [shape] table is required", source=path, field="shape")
-    return data
-
-
-def _density(data: dict, path: str, override: float | None) -> float:
-    fluid = data.get("fluid", {})
-    if not isinstance(fluid, dict):
-        raise ScenarioError("must be a table", source=path, field="fluid")
-    for key in fluid:
-        if key != "density":
-            raise ScenarioError("unknown key (allowed: density)", source=path, field=f"fluid.{key}")
-    if override is not None:
-        if not math.isfinite(override) or override < 0.0:
-            raise HydrosleighError(f"--density must be a finite number >= 0, got {override}")
-        return override
-    density = fluid.get("density", 1.0)
-    if isinstance(density, bool) or not isinstance(density, int | float) or not math.isfinite(density) \
-            or density < 0.0:
-        raise ScenarioError(f"must be a finite number >= 0, got {density!r}", source=path, field="fluid.density")
-    return float(density)
-
-
-def _shape(data: dict, path: str):
-    try:
-        return shape_from_mapping(data["shape"], base_dir=Path(path).parent)
-    except ScenarioError as exc:
-        raise ScenarioError(str(exc), source=path) from exc
-
-
 def run(args) -> int:
-    data = _read(args.shape_file)
-    density = _density(data, args.shape_file, args.density)
-    shape = _shape(data, args.shape_file)
+    shape, density = read_shape_file(args.shape_file, args.density)
     result = added_inertia(shape, density=density, method=args.method)
     size = len(result.labels) // 3 + 1  # 2 planar, 3 spatial
     about = [0.0] * size if args.about is None else args.about

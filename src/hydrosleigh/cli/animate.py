@@ -5,7 +5,9 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..errors import HydrosleighError
-from ..scenario import load_scenario
+from ..io import load_scenario
+
+__all__ = ["register", "run"]
 
 
 def register(subparsers) -> None:

@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 from ..errors import HydrosleighError
-from ..scenario import SystemScenario, load_scenario
+from ..io import SystemScenario, load_scenario
 from ._common import dumps, fmt
+
+__all__ = ["register", "run"]
 
 _FORMULAS = {
     "radius": "|L1/Z| (eq. rad)",

@@ -6,6 +6,8 @@ from pathlib import Path
 
 from ..errors import HydrosleighError
 
+__all__ = ["register", "run"]
+
 
 def register(subparsers) -> None:
     parser = subparsers.add_parser(

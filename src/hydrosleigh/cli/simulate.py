@@ -2,15 +2,15 @@
 
 from __future__ import annotations
 
-import io
 from pathlib import Path
 
-import numpy as np
-
 from ..errors import HydrosleighError
+from ..io import SystemScenario, load_scenario
 from ..io.atomic import atomic_write_text
-from ..scenario import SystemScenario, load_scenario
+from ..io.tables import system_csv, trajectory_csv
 from ._common import dumps, fmt
+
+__all__ = ["register", "run"]
 
 
 def register(subparsers) -> None:
@@ -26,14 +26,6 @@ def register(subparsers) -> None:
                              "(always, for a [system] scenario)")
     parser.add_argument("--no-plot", action="store_true", help="do not write trajectory.png")
     parser.set_defaults(handler=run)
-
-
-def trajectory_csv(trajectory) -> str:
-    table = np.column_stack([trajectory.t, trajectory.omega, trajectory.v1, trajectory.phi,
-                             trajectory.x, trajectory.y])
-    buffer = io.StringIO()
-    np.savetxt(buffer, table, delimiter=",", header="t,omega,v1,phi,x,y", comments="", fmt="%.17g")
-    return buffer.getvalue()
 
 
 def summary(scenario, trajectory, asymptotics) -> dict:
@@ -98,24 +90,6 @@ def write_picture(trajectory, asymptotics, geometry, out: Path) -> list[str]:
 
     save_trajectory_png(trajectory, asymptotics, out / "trajectory.png", geometry=geometry)
     return ["trajectory.png"]
-
-
-def system_csv(trajectory, algebra: str) -> str:
-    """Columns: t, the body velocity, the position, energy, and the constraint residuals."""
-    if algebra == "se2":
-        names = ["omega", "v1", "v2"]
-        config = ["phi", "x", "y"]
-        columns = [trajectory.xi, trajectory.orientation[:, None], trajectory.position]
-    else:
-        names = ["omega1", "omega2", "omega3", "v1", "v2", "v3"]
-        config = [f"R{i}{j}" for i in range(1, 4) for j in range(1, 4)] + ["x", "y", "z"]
-        columns = [trajectory.xi, trajectory.orientation.reshape(-1, 9), trajectory.position]
-    residuals = [f"residual{i + 1}" for i in range(trajectory.constraint_residual.shape[1])]
-    table = np.column_stack([trajectory.t, *columns, trajectory.energy, trajectory.constraint_residual])
-    buffer = io.StringIO()
-    header = ",".join(["t", *names, *config, "energy", *residuals])
-    np.savetxt(buffer, table, delimiter=",", header=header, comments="", fmt="%.17g")
-    return buffer.getvalue()
 
 
 def run_system(scenario, args) -> int:

@@ -10,6 +10,8 @@ from pathlib import Path
 
 from ..sweep import load_sweep, run_sweep
 
+__all__ = ["register", "run"]
+
 
 def register(subparsers) -> None:
     parser = subparsers.add_parser(

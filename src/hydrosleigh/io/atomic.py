@@ -10,6 +10,8 @@ import os
 import tempfile
 from pathlib import Path
 
+__all__ = ["atomic_path", "atomic_write_bytes", "atomic_write_text"]
+
 
 @contextlib.contextmanager
 def atomic_path(path: str | Path):

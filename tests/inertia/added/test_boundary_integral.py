@@ -30,10 +30,9 @@ from hydrosleigh.shapes import (
     Polygon,
     SmoothBoundary,
     Superellipse,
-    _placed,
-    _polar,
     lamina_inertia,
 )
+from hydrosleigh.shapes.boundary import _placed, _polar
 
 SQUARE = Polygon([(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)])
 
