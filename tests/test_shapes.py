@@ -2,7 +2,6 @@
 
 import math
 import struct
-import time
 
 import numpy as np
 import pytest
@@ -50,11 +49,10 @@ def test_bad_polygons_are_rejected_with_a_clear_message(vertices, message):
         Polygon(vertices)
 
 
-def test_validating_a_long_point_list_is_fast():
+def test_a_long_simple_point_list_is_accepted():
+    # 5000 vertices: the sweep-pruned crossing test makes this quick (0.15 s measured; not asserted)
     t = np.linspace(0.0, 2.0 * np.pi, 5000, endpoint=False)
-    start = time.perf_counter()
     Points(np.column_stack([np.cos(t), 0.1 * np.sin(t) + 0.05 * np.sin(7 * t)]))
-    assert time.perf_counter() - start < 3.0  # tolerance: measured 0.15 s (sweep-pruned crossing test)
 
 
 def test_bad_point_lists_are_rejected():

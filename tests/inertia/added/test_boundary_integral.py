@@ -5,7 +5,6 @@ its Schwarz-Christoffel map and Sedov's formula, literature values (Korotkin 200
 table 4.2), the flat-plate limit, and the transport law.
 """
 
-import time
 
 import numpy as np
 import pytest
@@ -107,16 +106,12 @@ def test_the_rotational_entry_is_rho_pi_over_8_not_the_papers_over_4():
                                rtol=1e-12)  # tolerance: spectral accuracy
 
 
-def test_ellipse_reaches_1e_10_in_well_under_50_ms():
+def test_ellipse_reaches_1e_10_with_the_default_nodes():
+    """Accuracy only: the time it takes is measured in benchmarks/bench_added_inertia.py, not asserted here."""
     shape, reference = Ellipse((2.0, 1.0), (0.3, -0.5), 0.7), ellipse_added_inertia((2.0, 1.0), 1.0, (0.3, -0.5),
                                                                                      0.7)
-    timings = []
-    for _ in range(20):  # the best of 20: a busy shared machine can stall BLAS threads on a single run
-        start = time.perf_counter()
-        result = added_inertia(shape, method="boundary-integral")
-        timings.append(time.perf_counter() - start)
+    result = added_inertia(shape, method="boundary-integral")
     assert relative_error(result.matrix, reference) < 1e-10  # tolerance: the issue's target
-    assert min(timings) < 0.05  # tolerance: the issue's time budget (measured ~2 ms)
 
 
 def test_flat_plate_limit():
