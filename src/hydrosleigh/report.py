@@ -185,20 +185,21 @@ def _diagram_html(geometry) -> list[str]:
 
 def _motion_sections(sleigh, initial, times, geometry, asymptotics) -> list[str]:
     from .plots import path_figure, phase_portrait, timeseries_figure
-    from .plots.phase import default_initial_states
+    from .plots.phase import portrait_states
 
     state = (initial.omega, initial.v1)
     args = (initial.omega, initial.v1, times, initial.phi, initial.x, initial.y)
     exact = sleigh.trajectory(*args, method="exact")
     numeric = sleigh.trajectory(*args, method="numeric")
     sol = sleigh.solution(initial.omega, initial.v1, initial.phi)
-    states = [state] + default_initial_states(sleigh, scale=float(np.hypot(*state)) / 2.0 or 1.0)
+    states = portrait_states(sleigh, state)
     return [
         _initial_section(initial, sol.regime),
         "<h2>Figures</h2>",
         *_diagram_html(geometry),
-        _figure_html(phase_portrait(sleigh, states), "Reduced phase portrait (cf. Fig. 2a of the paper); the "
-                     "first trajectory passes through the initial data."),
+        _figure_html(phase_portrait(sleigh, states), "Reduced phase portrait (cf. Fig. 2a of the paper): the "
+                     "energy ellipse through the initial data (its two arcs: the solution through the data and the "
+                     "one through the opposite state) and ellipses of half and one and a half its size."),
         _figure_html(path_figure(exact, asymptotics, geometry), "Path of the contact point with the body at "
                      "intervals and the limit circles (cf. Fig. 2b)."),
         _figure_html(timeseries_figure(exact, numeric), "Exact solution (solid) and numerical integration "

@@ -88,8 +88,43 @@ def blade_points(length: float) -> np.ndarray:
     return np.array([[-0.5 * length, 0.0], [0.5 * length, 0.0]])
 
 
+LIMIT_BAND_WIDTH = 7.0  # points: the limit circles are a wide translucent band under the path (1.2 points)
+SENSE_ARROW_ANGLES = (-1.2, 1.2)  # radians from the side facing away from the other circle
+
+
+def rotation_sign(name: str | None) -> float:
+    """+1 for ``"counterclockwise"``, -1 for ``"clockwise"``, 0 otherwise (straight or no motion)."""
+    return {"counterclockwise": 1.0, "clockwise": -1.0}.get(name, 0.0)
+
+
+def _sense_arrows(ax, centre, radius: float, sign: float, colour: str, name: str, away_from) -> list:
+    """Arrows tangent to a limit circle in the sense of motion, on the half facing away from ``away_from``
+    (the other centre, where the transition runs)."""
+    centre = np.asarray(centre, dtype=np.float64)
+    outward = centre - np.asarray(away_from, dtype=np.float64)
+    start = np.arctan2(outward[1], outward[0]) if np.any(outward) else 0.0
+    arrows = []
+    for angle in start + np.asarray(SENSE_ARROW_ANGLES):
+        half = 0.18  # radians of arc between tail and head
+        tail = centre + radius * np.array([np.cos(angle - sign * half), np.sin(angle - sign * half)])
+        head = centre + radius * np.array([np.cos(angle + sign * half), np.sin(angle + sign * half)])
+        arrow = ax.annotate("", xy=tuple(head), xytext=tuple(tail), zorder=4,
+                            arrowprops=dict(arrowstyle="-|>", color=colour, mutation_scale=14, linewidth=1.4,
+                                            shrinkA=0, shrinkB=0))
+        arrow.set_gid(f"limit-arrow-{name}")
+        arrows.append(arrow)
+    return arrows
+
+
 def draw_limit_circles(ax, asymptotics) -> list:
-    """Draw the past and future limit circles of the contact point, their centres and the distance.
+    """Draw the past and future limit circles of the contact point, their centres, the senses of motion on
+    them and the distance between the centres.
+
+    The circles are wide translucent bands drawn under the path (which runs along them), so that both stay
+    visible; arrows (annotations with gids ``limit-arrow-past`` and ``limit-arrow-future``) show the sense of
+    rotation on each (``asymptotics.past_rotation``, ``asymptotics.limit_rotation``); the label
+    ``d = ...`` is placed clear of the path by :func:`place_label_clear_of` once the figure's layout is
+    final.
 
     Returns the two :class:`matplotlib.patches.Circle` patches (gids ``limit-circle-past`` and
     ``limit-circle-future``), or an empty list when the limits are not circles (``Z = 0``, or no
@@ -100,18 +135,78 @@ def draw_limit_circles(ax, asymptotics) -> list:
     if asymptotics is None or asymptotics.limit_centers is None or asymptotics.radius is None:
         return []
     circles = []
-    for centre, colour, name in zip(asymptotics.limit_centers, (PAST_COLOR, FUTURE_COLOR), ("past", "future"),
-                                    strict=True):
-        circle = Circle(centre, asymptotics.radius, fill=False, linestyle="--", linewidth=1.4, color=colour, zorder=3,
-                        label=f"limit circle ({name})", gid=f"limit-circle-{name}")
+    senses = (asymptotics.past_rotation, asymptotics.limit_rotation)
+    for index, (centre, colour, name, sense) in enumerate(zip(
+            asymptotics.limit_centers, (PAST_COLOR, FUTURE_COLOR), ("past", "future"), senses, strict=True)):
+        circle = Circle(centre, asymptotics.radius, fill=False, linewidth=LIMIT_BAND_WIDTH, alpha=0.35,
+                        color=colour, zorder=1.5, label=f"limit circle ({name}, {sense})",
+                        gid=f"limit-circle-{name}")
         ax.add_patch(circle)
         ax.plot(*centre, marker="+", markersize=10, color=colour, gid=f"limit-center-{name}")
+        _sense_arrows(ax, centre, asymptotics.radius, rotation_sign(sense), colour, name,
+                      asymptotics.limit_centers[1 - index])
         circles.append(circle)
     (x0, y0), (x1, y1) = asymptotics.limit_centers
     ax.plot([x0, x1], [y0, y1], linestyle=":", color="black", linewidth=1.0, gid="center-distance")
-    ax.annotate(f"d = {asymptotics.center_distance:.4g}", xy=(0.5 * (x0 + x1), 0.5 * (y0 + y1)),
-                xytext=(6, 6), textcoords="offset points", fontsize=9)
+    ax.text(0.5 * (x0 + x1), 0.5 * (y0 + y1), f"d = {asymptotics.center_distance:.4g}", fontsize=9,
+            ha="center", va="center", gid="center-distance-label", zorder=5,
+            bbox=dict(boxstyle="round,pad=0.2", facecolor="white", edgecolor="none", alpha=0.8))
     return circles
+
+
+def _label_candidates(ax, anchor, direction, renderer):
+    """Display positions to try for a label, nearest to ``anchor`` first: along the normal of
+    ``direction`` and along ``direction`` itself, at growing distances."""
+    anchor = ax.transData.transform(anchor)
+    tangent = ax.transData.transform(np.asarray(direction) + ax.transData.inverted().transform(anchor)) - anchor
+    tangent = tangent / np.hypot(*tangent) if np.hypot(*tangent) > 0 else np.array([1.0, 0.0])
+    normal = np.array([-tangent[1], tangent[0]])
+    steps = renderer.points_to_pixels(6.0) * np.arange(0, 40)
+    offsets = [sign * step * vector for step in steps for vector in (normal, tangent) for sign in (1.0, -1.0)]
+    return [anchor + offset for offset in offsets]
+
+
+def place_label_clear_of(ax, label, curves, direction=(1.0, 0.0)) -> bool:
+    """Move the text ``label`` (data coordinates) to the nearest position where its box crosses none of
+    ``curves`` (sequences of data points) and stays inside the axes.
+
+    The figure is laid out first, so that the data-to-display transform is final. Returns whether such a
+    position was found; otherwise the label goes to the upper left corner of the axes.
+    """
+    from matplotlib.path import Path
+
+    figure = ax.figure
+    figure.draw_without_rendering()
+    renderer = figure.canvas.get_renderer()
+    paths = [Path(ax.transData.transform(np.asarray(curve, dtype=np.float64))) for curve in curves if len(curve)]
+    box = ax.get_window_extent(renderer)
+    legend = ax.get_legend()
+    taken = [legend.get_window_extent(renderer)] if legend is not None else []
+    for position in _label_candidates(ax, label.get_position(), direction, renderer):
+        label.set_position(ax.transData.inverted().transform(position))
+        extent = label.get_window_extent(renderer).padded(2.0)
+        inside = box.x0 <= extent.x0 and extent.x1 <= box.x1 and box.y0 <= extent.y0 and extent.y1 <= box.y1
+        if inside and not any(path.intersects_bbox(extent, filled=False) for path in paths) \
+                and not any(extent.overlaps(other) for other in taken):
+            return True
+    label.set_transform(ax.transAxes)
+    label.set(position=(0.02, 0.98), ha="left", va="top")
+    return False
+
+
+def circle_points(centre, radius: float, samples: int = 180) -> np.ndarray:
+    s = np.linspace(0.0, 2.0 * np.pi, samples)
+    return np.asarray(centre, dtype=np.float64) + radius * np.stack([np.cos(s), np.sin(s)], axis=1)
+
+
+def place_distance_label(ax, asymptotics, path_points) -> None:
+    """Put the ``d = ...`` label of :func:`draw_limit_circles` clear of the path and the limit circles."""
+    labels = [text for text in ax.texts if text.get_gid() == "center-distance-label"]
+    if not labels:
+        return
+    curves = [path_points] + [circle_points(c, asymptotics.radius) for c in asymptotics.limit_centers]
+    (x0, y0), (x1, y1) = asymptotics.limit_centers
+    place_label_clear_of(ax, labels[0], curves, direction=(x1 - x0, y1 - y0))
 
 
 def draw_body(ax, geometry, phi: float, x: float, y: float, *, blade_length: float, alpha: float = 1.0):
@@ -123,12 +218,13 @@ def draw_body(ax, geometry, phi: float, x: float, y: float, *, blade_length: flo
     outline = blade = com = None
     points = body_outline(geometry)
     if points is not None:
-        (outline,) = ax.plot(*to_space(points, phi, x, y).T, color=BODY_COLOR, linewidth=1.0, alpha=alpha)
+        (outline,) = ax.plot(*to_space(points, phi, x, y).T, color=BODY_COLOR, linewidth=1.0, alpha=alpha,
+                             gid="body-copy")
     (blade,) = ax.plot(*to_space(blade_points(blade_length), phi, x, y).T, color="black", linewidth=2.5,
                        alpha=alpha, solid_capstyle="butt")
     if geometry is not None:
         (com,) = ax.plot(*to_space([geometry.center_of_mass], phi, x, y).T, marker="o", markersize=4,
-                         color="black", alpha=alpha, linestyle="none")
+                         color="black", alpha=alpha, linestyle="none", gid="center-of-mass-copy")
     return [outline, blade, com]
 
 

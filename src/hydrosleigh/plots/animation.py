@@ -8,7 +8,16 @@ import numpy as np
 
 from ..errors import HydrosleighError, OptionalDependencyError
 from ..io.atomic import atomic_path
-from ._draw import PATH_COLOR, body_size, draw_body, draw_limit_circles, new_figure, sample_indices, update_body
+from ._draw import (
+    PATH_COLOR,
+    body_size,
+    draw_body,
+    draw_limit_circles,
+    new_figure,
+    place_distance_label,
+    sample_indices,
+    update_body,
+)
 
 WRITERS = {".gif": "pillow", ".mp4": "ffmpeg"}
 
@@ -42,12 +51,14 @@ def animation_figure(trajectory, asymptotics=None, geometry=None, *, size: float
     ax = axes[0, 0]
     scale = body_size(geometry)
     blade = 0.6 * scale
-    draw_limit_circles(ax, asymptotics)
+    circles = draw_limit_circles(ax, asymptotics)
     ax.plot(trajectory.x, trajectory.y, color=PATH_COLOR, linewidth=0.5, alpha=0.25, gid="full-path")
     (trail,) = ax.plot(trajectory.x[:1], trajectory.y[:1], color=PATH_COLOR, linewidth=1.5, gid="trail")
     artists = draw_body(ax, geometry, trajectory.phi[0], trajectory.x[0], trajectory.y[0], blade_length=blade)
     xlim, ylim = _limits(trajectory, asymptotics, 1.1 * scale)
     ax.set(xlim=xlim, ylim=ylim, aspect="equal", xlabel="x", ylabel="y")
+    if circles:
+        place_distance_label(ax, asymptotics, np.column_stack([trajectory.x, trajectory.y]))
     return figure, artists, trail, blade
 
 

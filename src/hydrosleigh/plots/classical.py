@@ -11,7 +11,9 @@ from ._draw import FUTURE_COLOR, PAST_COLOR, new_figure
 from ._files import save_if_asked
 from .path import path_figure
 
-PHASE_SPAN = 3.5  # the transition is drawn for T = A t + tau0 in [-PHASE_SPAN, PHASE_SPAN]
+PHASE_SPAN = 3.5  # the transition is sampled densely for T = A t + tau0 in [-PHASE_SPAN, PHASE_SPAN]
+FAR_SPAN = 36.0  # ... and the path continues to |T| = FAR_SPAN, where it is on its limit line to ~e^-36
+VIEW_SPAN = 5.0  # the view shows the path for |T| <= VIEW_SPAN
 
 
 @dataclass(frozen=True)
@@ -49,26 +51,99 @@ FIG3_CASES = (
 
 
 def classical_motion(case: ClassicalCase, samples: int = 1500):
-    """``(sleigh, trajectory, asymptotics)`` of ``case`` over its transition (exact trajectory)."""
+    """``(sleigh, trajectory, asymptotics)`` of ``case`` (exact trajectory).
+
+    ``samples`` times are spread evenly over the transition ``|T| <= PHASE_SPAN``; a few more continue the
+    path to ``|T| = FAR_SPAN``, where it lies on its limit lines to rounding.
+    """
     sleigh = case.sleigh()
     sol = sleigh.solution(case.omega0, case.v10)
-    t = sol.time_shift + np.linspace(-PHASE_SPAN, PHASE_SPAN, samples) / sol.A
-    trajectory = sleigh.trajectory(case.omega0, case.v10, t)
+    tail = np.linspace(PHASE_SPAN, FAR_SPAN, 40)[1:]
+    T = np.concatenate([-tail[::-1], np.linspace(-PHASE_SPAN, PHASE_SPAN, samples), tail])
+    trajectory = sleigh.trajectory(case.omega0, case.v10, sol.time_shift + T / sol.A)
     return sleigh, trajectory, sleigh.asymptotics(case.omega0, case.v10)
 
 
-def _draw_limit_lines(ax, trajectory, length: float):
-    """Dashed continuations of the straight limit motions beyond both ends of the drawn path."""
-    for index, sign, colour, name in ((0, -1.0, PAST_COLOR, "past"), (-1, 1.0, FUTURE_COLOR, "future")):
-        heading = np.array([np.cos(trajectory.phi[index]), np.sin(trajectory.phi[index])])
-        start = np.array([trajectory.x[index], trajectory.y[index]])
-        end = start + sign * np.sign(trajectory.v1[index]) * length * heading
-        ax.plot(*np.stack([start, end]).T, linestyle="--", color=colour, linewidth=1.0,
-                gid=f"limit-line-{name}", label=f"limit line ({name})")
+def limit_headings(sol) -> tuple[float, float]:
+    """The headings ``phi(-inf)``, ``phi(+inf)`` of a sleigh with ``Z = 0`` (eq. (22) with ``alpha = 0``).
+
+    With ``alpha = 0``, ``phi = phi0 + sigma c1 (gd(T) - gd(tau0))`` and ``gd(+-inf) = +-pi/2``; the two
+    differ by the turning angle ``sigma c1 pi`` (end of section 4 of [1]).
+
+    References
+    ----------
+    .. [1] Yu. N. Fedorov and L. C. Garcia-Naranjo, "The hydrodynamic Chaplygin sleigh",
+       J. Phys. A: Math. Theor. 43 (2010) 434013, arXiv:1004.4484.
+    """
+    turn = 0.5 * sol.sigma * sol.c1 * np.pi
+    base = sol.phi0 - sol.phase_angle(sol.tau0)
+    return float(base - turn), float(base + turn)
+
+
+def limit_lines(case: ClassicalCase, trajectory):
+    """The two limit lines ``((point, unit direction of motion), ...)`` for the past and the future.
+
+    Directions from :func:`limit_headings` times the sign of the limit velocity ``v1 -> +-A beta``; each
+    line passes through the path's end point on that side (``|T| = FAR_SPAN``, on the line to rounding).
+    """
+    sol = case.sleigh().solution(case.omega0, case.v10)
+    speed = sol.A * sol.beta
+    lines = []
+    for heading, sign, index in zip(limit_headings(sol), (-1.0, 1.0), (0, -1), strict=True):
+        direction = np.sign(sign * speed) * np.array([np.cos(heading), np.sin(heading)])
+        lines.append((np.array([trajectory.x[index], trajectory.y[index]]), direction))
+    return tuple(lines)
+
+
+def _view(trajectory, sol, margin: float = 0.12):
+    """``(xlim, ylim)`` around the path where ``|T| <= VIEW_SPAN``."""
+    inside = np.abs(sol.phase(trajectory.t)) <= VIEW_SPAN
+    x, y = trajectory.x[inside], trajectory.y[inside]
+    pad = margin * max(np.ptp(x), np.ptp(y))
+    return (x.min() - pad, x.max() + pad), (y.min() - pad, y.max() + pad)
+
+
+def _exit_distance(point, direction, view) -> float:
+    """How far from ``point`` (inside the view) the ray along ``direction`` leaves the rectangle ``view``."""
+    distances = []
+    for value, step, (low, high) in zip(point, direction, view, strict=True):
+        if step > 0.0:
+            distances.append((high - value) / step)
+        elif step < 0.0:
+            distances.append((low - value) / step)
+    return max(0.0, min(distances, default=0.0))
+
+
+def _draw_limit_lines(ax, case, trajectory, view):
+    """The limit lines across the view, dashed, each with an arrow in the sense of motion.
+
+    Each line is drawn from the path's end point on its side (far outside the view) back across the whole
+    view (gids ``limit-line-past``, ``limit-line-future``); the arrows are annotations with gids
+    ``limit-arrow-past`` / ``limit-arrow-future`` where the line enters / leaves the view.
+    """
+    (x0, x1), (y0, y1) = view
+    centre = np.array([0.5 * (x0 + x1), 0.5 * (y0 + y1)])
+    diagonal = np.hypot(x1 - x0, y1 - y0)
+    for (point, direction), colour, name, sign in zip(limit_lines(case, trajectory), (PAST_COLOR, FUTURE_COLOR),
+                                                      ("past", "future"), (-1.0, 1.0), strict=True):
+        outward = sign * direction  # from the view towards the far end point
+        reach = abs((point - centre) @ outward) + diagonal
+        dashes = (0.0, (4.0, 4.0)) if name == "past" else (4.0, (4.0, 4.0))  # interleaved where they coincide
+        ax.plot(*np.stack([point, point - reach * outward]).T, linestyle=dashes, color=colour, linewidth=1.2,
+                gid=f"limit-line-{name}", label=f"limit line ({name})", zorder=1.5)
+        foot = point + ((centre - point) @ direction) * direction  # the line's point nearest the centre
+        head = foot + sign * 0.6 * _exit_distance(foot, sign * direction, view) * direction
+        arrow = ax.annotate("", xy=tuple(head), xytext=tuple(head - 0.06 * diagonal * direction), zorder=4,
+                            arrowprops=dict(arrowstyle="-|>", color=colour, mutation_scale=14, linewidth=1.2))
+        arrow.set_gid(f"limit-arrow-{name}")
 
 
 def classical_figure(case: ClassicalCase, *, ax=None, path=None):
-    """The path of the contact point of one classical sleigh, titled with its turning angle.
+    """The path of the contact point of one classical sleigh with its two limit lines (Fig. 3).
+
+    The limit lines are the true asymptotes of the path (direction and position from the closed forms,
+    :func:`limit_lines`), not tangents where the drawing stops: the angle from the past line to the future
+    line is the turning angle ``sigma c1 pi`` in the title.
 
     Returns
     -------
@@ -80,8 +155,10 @@ def classical_figure(case: ClassicalCase, *, ax=None, path=None):
              f"{loops} loop{'' if loops == 1 else 's'} (I = {case.inertia:g})")
     figure = path_figure(trajectory, asymptotics, case.body(), outlines=7, ax=ax, title=title)
     ax = ax if ax is not None else figure.axes[0]
-    span = np.ptp(np.concatenate([trajectory.x, trajectory.y]))
-    _draw_limit_lines(ax, trajectory, 0.25 * span)
+    view = _view(trajectory, sleigh.solution(case.omega0, case.v10))
+    _draw_limit_lines(ax, case, trajectory, view)
+    ax.set(xlim=view[0], ylim=view[1])
+    ax.set_aspect("equal", adjustable="box")
     ax.legend(loc="best", fontsize=7)
     return save_if_asked(figure, path)
 

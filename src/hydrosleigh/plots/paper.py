@@ -20,7 +20,8 @@ from .phase import phase_portrait
 FORMATS = ("png", "svg", "pdf")
 
 # Fig. 1 and 2: a balanced-looking elliptic sleigh with L1, Z > 0 (the assumption of Fig. 2a)
-FIG2_SLEIGH = EllipticSleigh(semi_axes=(1.0, 0.5), mass=3.0, inertia=0.5, center_of_mass=(0.5, 0.3),
+# (the centre of mass lies inside the outline, as the paper's caption of Fig. 2b has it on the body)
+FIG2_SLEIGH = EllipticSleigh(semi_axes=(1.0, 0.5), mass=3.0, inertia=0.5, center_of_mass=(0.5, 0.1),
                              blade_angle=0.6, center=(0.0, 0.0), density=1.0)
 FIG1B_SLEIGH = EllipticSleigh(semi_axes=(1.0, 0.5), mass=3.0, inertia=0.5, center_of_mass=(0.9, 0.5),
                               blade_angle=0.6, center=(0.6, 0.4), density=1.0)
@@ -83,8 +84,9 @@ def _fig2(out: Path, fmt: str):
                     f"unstable (empty, s < 0) equilibria, and explicit solutions with arrows. {common}."),
         PaperFigure(f"fig2b_path.{fmt}", "Fig. 2(b): path of the contact point P from the limit circle of "
                     "the past (red) to that of the future (green), turning in opposite directions "
-                    f"({asymptotics.past_rotation}, then {asymptotics.limit_rotation}); the body is drawn "
-                    "during the transition, the dot is its centre of mass. Initial data omega0 = "
+                    f"({asymptotics.past_rotation}, then {asymptotics.limit_rotation}, as the arrows on the "
+                    "circles show); the body is drawn during the transition, the dot is its centre of mass. "
+                    "Initial data omega0 = "
                     f"{FIG2_INITIAL[0]:g}, v1_0 = {FIG2_INITIAL[1]:g} at t = 0. Radius r = |L1/Z| = "
                     f"{asymptotics.radius:.6g}, distance between the centres d = "
                     f"{asymptotics.center_distance:.6g}. {common}."),

@@ -11,6 +11,7 @@ from ._draw import (
     draw_body,
     draw_limit_circles,
     figure_and_axes,
+    place_distance_label,
     sample_indices,
 )
 from ._files import save_figure, save_if_asked
@@ -41,7 +42,8 @@ def path_figure(trajectory, asymptotics=None, geometry=None, *, outlines=7, ax=N
         A planar trajectory (``.x``, ``.y``, ``.phi``).
     asymptotics : hydrosleigh.sleigh.Asymptotics, optional
         With ``limit_centers`` (computed from initial data with ``Z != 0``), the past and future limit
-        circles of P are drawn, their centres marked and the distance ``center_distance`` annotated.
+        circles of P are drawn with arrows in the sense of motion on each, their centres marked and the
+        distance ``center_distance`` annotated clear of the path.
     geometry : EllipticSleigh or RigidSleigh, optional
         The body: its outline (ellipses) and its centre of mass (a dot) are drawn ``outlines`` times
         along the path; without it only the blade is drawn.
@@ -67,10 +69,12 @@ def path_figure(trajectory, asymptotics=None, geometry=None, *, outlines=7, ax=N
     for index in indices:
         draw_body(ax, geometry, trajectory.phi[index], trajectory.x[index], trajectory.y[index],
                   blade_length=blade, alpha=0.55)
-    draw_limit_circles(ax, asymptotics)
+    circles = draw_limit_circles(ax, asymptotics)
     ax.set_aspect("equal", adjustable="datalim")
     ax.set(xlabel="x", ylabel="y", title=title or "Path of the contact point")
     ax.legend(loc="best", fontsize=8)
+    if circles:
+        place_distance_label(ax, asymptotics, np.column_stack([trajectory.x, trajectory.y]))
     return save_if_asked(figure, path)
 
 

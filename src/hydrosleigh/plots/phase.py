@@ -8,6 +8,7 @@ from ..sleigh.explicit import TRANSITION
 from ._draw import FUTURE_COLOR, PAST_COLOR, PATH_COLOR, figure_and_axes
 from ._files import save_if_asked
 
+ENERGY_COLOR = "0.75"
 PHASE_SPAN = 9.0  # each arc is drawn for T = A t + tau0 in [-PHASE_SPAN, PHASE_SPAN]
 
 
@@ -22,6 +23,26 @@ def default_initial_states(sleigh, count: int = 3, scale: float = 1.0):
     length = np.hypot(*normal)
     normal = normal / length if length > 0.0 else np.array([1.0, 0.0])
     return [tuple(sign * k * scale * normal) for k in range(1, count + 1) for sign in (1.0, -1.0)]
+
+
+def portrait_states(sleigh, state, sizes=(0.5, 1.5)):
+    """The initial states of a portrait through ``state``: both arcs of its energy ellipse and both arcs of
+    ellipses ``sizes`` times as large (energies ``sizes**2`` times ``H(state)``).
+
+    ``-state`` lies on the same ellipse (``H`` is even) on the other side of the line of equilibria, so each
+    ellipse drawn is covered by its two arcs (``sigma = +-1``) and no two drawn ellipses nearly coincide.
+    Returns ``[state]`` alone when it has no energy.
+    """
+    state = tuple(float(value) for value in state)
+    energy = float(sleigh.energy(*state))
+    if not energy > 0.0:
+        return [state]
+    I = sleigh.inertia
+    normal = np.array([I.L1, I.Z])
+    normal = normal / np.hypot(*normal) if np.hypot(*normal) > 0.0 else np.array([1.0, 0.0])
+    unit = float(np.sqrt(energy / sleigh.energy(*normal)))
+    others = [tuple(sign * size * unit * normal) for size in sizes for sign in (1.0, -1.0)]
+    return [state, (-state[0], -state[1]), *others]
 
 
 def arc(sleigh, omega0: float, v10: float, samples: int = 400):
@@ -55,14 +76,17 @@ def _draw_equilibria(ax, sleigh, extent: float, markers: int):
 def _draw_energy_levels(ax, sleigh, levels, extent: float):
     grid = np.linspace(-extent, extent, 301)
     omega, v1 = np.meshgrid(grid, grid)
-    ax.contour(omega, v1, sleigh.energy(omega, v1), levels=sorted(set(levels)), colors="0.75",
+    ax.contour(omega, v1, sleigh.energy(omega, v1), levels=sorted(set(levels)), colors=ENERGY_COLOR,
                linewidths=0.8)
+    ax.plot([], [], color=ENERGY_COLOR, linewidth=0.8, gid="energy-legend",
+            label="energy ellipses H = const (each is two solutions)")
 
 
 def phase_portrait(sleigh, initial_states=None, *, ax=None, equilibrium_markers: int = 6, path=None):
     """The reduced phase portrait of a sleigh (the reference paper's Fig. 2a).
 
-    Energy ellipses ``H = const`` through the given states, the line of equilibria
+    Energy ellipses ``H = const`` through the given states (grey, named in the legend; each ellipse is the
+    union of the two arcs of opposite branches, drawn where their states are given), the line of equilibria
     ``L1 omega + Z v1 = 0`` with its stable half ``s > 0`` (filled markers) and unstable half ``s < 0``
     (empty markers), and the explicit solutions through the states with arrows in the direction of
     time. Every transition runs from an unstable to a stable equilibrium on its ellipse.
