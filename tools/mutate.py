@@ -41,7 +41,10 @@ def load(path: Path = LIST) -> list[dict]:
 
 def check(mutation: dict, root: Path = ROOT) -> str | None:
     """``None`` when the mutation applies (its text occurs exactly once), else what is wrong."""
-    source = (root / "src" / mutation["file"]).read_text(encoding="utf-8")
+    path = root / "src" / mutation["file"]
+    if not path.is_file():
+        return f"{mutation['name']}: src/{mutation['file']} does not exist"
+    source = path.read_text(encoding="utf-8")
     count = source.count(mutation["find"])
     if count != 1:
         return f"{mutation['name']}: {mutation['find']!r} occurs {count} times in src/{mutation['file']}"
