@@ -6,6 +6,8 @@ import numpy as np
 import pytest
 
 import hydrosleigh as hs
+from hydrosleigh import forces
+from hydrosleigh._types import PlanarTrajectoryBatch, SpatialTrajectory, SpatialTrajectoryBatch
 from hydrosleigh.batch_eps import integrate_many
 from hydrosleigh.errors import ConstraintError, HydrosleighError
 from hydrosleigh.simulate import integrate
@@ -82,3 +84,61 @@ def test_bad_batches():
         integrate_many([se3, se3], xi0, [0.0, 1.0])
     with pytest.raises(HydrosleighError, match="non-empty"):
         integrate_many([], np.zeros((0, 6)), [0.0, 1.0])
+
+
+def test_batch_results_have_the_single_names_with_a_leading_axis():
+    rng = np.random.default_rng(2)
+    systems = _systems(rng, 3)
+    xi0 = np.array([_admissible(s, rng) for s in systems])
+    t = np.linspace(0.0, 1.0, 5)
+    result = integrate_many(systems, xi0, t)
+    assert isinstance(result, SpatialTrajectoryBatch) and len(result) == 3
+    assert result.omega.shape == (3, 5, 3) and result.V.shape == (3, 5, 3) and result.rotation.shape == (3, 5, 3, 3)
+    single = result[1]
+    assert isinstance(single, SpatialTrajectory)
+    np.testing.assert_array_equal(single.omega, result.omega[1])
+    assert result.energy_drift.shape == (3,)
+    planar = integrate_many([hs.EPSSystem.planar_sleigh(np.diag([2.0, 1.0, 3.0]))], [[0.3, 1.0, 0.0]], t)
+    assert isinstance(planar, PlanarTrajectoryBatch)
+    for name in ("omega", "v1", "v2", "phi", "x", "y"):
+        assert getattr(planar, name).shape == (1, 5)
+        np.testing.assert_array_equal(getattr(planar[0], name), getattr(planar, name)[0])
+
+
+def test_stacked_operators_are_the_single_operators():
+    """One operator set: the stack's vector field is each system's own, to rounding (1e-13 relative)."""
+    from hydrosleigh.eps import EPSOperators
+
+    rng = np.random.default_rng(8)
+    systems = _systems(rng, 4)
+    stack = EPSOperators.stack([s.operators for s in systems])
+    mu = rng.normal(size=(4, 6))
+    stacked = stack.rate(mu)
+    for i, system in enumerate(systems):
+        np.testing.assert_allclose(stacked[i], system.vector_field(mu[i]), rtol=1e-13, atol=1e-13)
+        np.testing.assert_allclose(stack.project(mu)[i], system.project(mu[i]), rtol=1e-13, atol=1e-13)
+
+
+def test_linear_forces_in_batch_match_the_engine():
+    """Damping and a gyroscopic force in a batch against simulate.integrate (1e-8), energy decaying."""
+    rng = np.random.default_rng(4)
+    base = _systems(rng, 2)
+    S = rng.normal(size=(6, 6))
+    systems = [base[0].with_forces(forces.LinearDamping(np.full(6, 0.2))),
+               base[1].with_forces(forces.GyroscopicForce(S - S.T))]
+    xi0 = np.array([_admissible(s, rng) for s in systems])
+    t = np.linspace(0.0, 2.0, 9)
+    result = integrate_many(systems, xi0, t)
+    for i, system in enumerate(systems):
+        single = integrate(system, xi0[i], t, project=True)
+        np.testing.assert_allclose(result.mu[i], single.mu, atol=1e-8 * np.max(np.abs(single.mu)))
+        np.testing.assert_allclose(result.multipliers[i], single.multipliers, rtol=1e-7, atol=1e-8)
+    assert np.all(np.diff(result.energy[0]) < 0.0)
+    assert result.energy_drift[1] < 1e-12
+
+
+def test_batch_refuses_forces_it_cannot_stack():
+    rng = np.random.default_rng(4)
+    system = _systems(rng, 1)[0].with_forces(forces.ExternalForce(np.ones(6)))
+    with pytest.raises(HydrosleighError, match=r"systems\[0\]: forces\[0\]"):
+        integrate_many([system], [_admissible(system, rng)], [0.0, 1.0])

@@ -1,18 +1,34 @@
-"""Small validators shared by the public constructors (the boundary of the library)."""
+"""Validators shared by the public constructors and functions (the boundary of the library).
+
+Each raises a :class:`~hydrosleigh.errors.HydrosleighError` (or a subclass) whose message names the
+argument and says what is wrong. Arrays must hold real numbers: complex values (whose imaginary part a
+cast would drop), strings (which NumPy would parse), booleans and other objects are refused, not cast.
+"""
 
 from __future__ import annotations
 
+import difflib
+import functools
+import inspect
 import math
+import numbers
 from collections.abc import Sequence
 
 import numpy as np
 
 from .errors import HydrosleighError, InertiaError
 
+__all__ = ["MAX_MAGNITUDE", "TOO_LARGE", "ROTATION_TOLERANCE", "finite_float", "real_array", "finite_array",
+           "finite_vector", "time_grid", "symmetric_positive_definite", "rotation_matrix", "check_options",
+           "checked_options", "as_sequence"]
+
 # Inputs beyond this magnitude are refused: products of a few of them (E = J Z^2, the energy times E, ...)
 # would overflow float64, and no physical sleigh needs them in any consistent units.
 MAX_MAGNITUDE = 1e50
 TOO_LARGE = f"must be at most {MAX_MAGNITUDE:.0e} in magnitude (larger values overflow derived quantities)"
+# How far from orthogonal (max |R^T R - 1|) a given rotation matrix may be; it is then made exact.
+ROTATION_TOLERANCE = 1e-10
+_TINY = np.finfo(np.float64).tiny
 
 
 def finite_float(value, name: str, *, positive: bool = False, nonnegative: bool = False) -> float:
@@ -31,12 +47,43 @@ def finite_float(value, name: str, *, positive: bool = False, nonnegative: bool 
     return result
 
 
+def _is_real_number(x) -> bool:
+    return isinstance(x, numbers.Real) and not isinstance(x, bool | np.bool_)
+
+
+def real_array(value, name: str, error: type[HydrosleighError] = HydrosleighError) -> np.ndarray:
+    """``value`` as a float64 array (a copy), refusing anything that is not an array of real numbers."""
+    try:
+        array = np.asarray(value)
+    except (TypeError, ValueError) as exc:
+        raise error(f"{name} must be an array of real numbers ({exc})") from None
+    kind = array.dtype.kind
+    if kind == "O" and all(_is_real_number(x) for x in array.ravel()):
+        kind = "f"
+    if kind not in "iuf":
+        what = {"c": "complex numbers", "U": "strings", "S": "bytes", "b": "booleans"}.get(kind, "non-numbers")
+        raise error(f"{name} must hold real numbers, got {what} (dtype {array.dtype})")
+    return np.array(array, dtype=np.float64)
+
+
+def finite_array(value, name: str, shape: tuple | None = None,
+                 error: type[HydrosleighError] = HydrosleighError) -> np.ndarray:
+    """A finite float64 array of real numbers, of ``shape`` when given (``-1`` matches any length)."""
+    array = real_array(value, name, error)
+    if shape is not None and (array.ndim != len(shape)
+                              or any(want not in (-1, got) for want, got in zip(shape, array.shape, strict=True))):
+        want = "x".join("n" if n == -1 else str(n) for n in shape) if shape else "a scalar"
+        raise error(f"{name} must have shape {want}, got {array.shape}")
+    if not np.all(np.isfinite(array)):
+        raise error(f"{name} must be finite")
+    if np.any(np.abs(array) > MAX_MAGNITUDE):
+        raise error(f"{name} {TOO_LARGE}")
+    return array
+
+
 def finite_vector(value, name: str, length: int | None = None) -> np.ndarray:
     """Return ``value`` as a 1-D float64 array, or raise naming ``name``."""
-    try:
-        array = np.asarray(value, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise HydrosleighError(f"{name} must be a sequence of numbers") from exc
+    array = real_array(value, name)
     if array.ndim != 1 or (length is not None and array.shape[0] != length):
         want = f"{length} numbers" if length is not None else "a flat sequence of numbers"
         raise HydrosleighError(f"{name} must be {want}, got shape {array.shape}")
@@ -48,23 +95,28 @@ def finite_vector(value, name: str, length: int | None = None) -> np.ndarray:
 
 
 def time_grid(value, name: str = "t") -> np.ndarray:
-    """A strictly increasing, finite, non-empty 1-D time grid."""
-    t = np.atleast_1d(np.asarray(value, dtype=np.float64))
+    """A strictly increasing, finite, non-empty 1-D time grid of at most ``MAX_MAGNITUDE`` in magnitude,
+    whose nonzero times and steps are normal floats (a subnormal step has no usable relative precision)."""
+    t = np.atleast_1d(real_array(value, name))
     if t.ndim != 1 or t.size == 0:
         raise HydrosleighError(f"{name} must be a non-empty 1-D array of times")
     if not np.all(np.isfinite(t)):
         raise HydrosleighError(f"{name} must be finite")
-    if t.size > 1 and np.any(np.diff(t) <= 0.0):
+    if np.any(np.abs(t) > MAX_MAGNITUDE):
+        raise HydrosleighError(f"{name} {TOO_LARGE}, got {float(np.max(np.abs(t))):g}")
+    steps = np.diff(t)
+    if t.size > 1 and np.any(steps <= 0.0):
         raise HydrosleighError(f"{name} must be strictly increasing")
+    tiny_time = (t != 0.0) & (np.abs(t) < _TINY)
+    if np.any(tiny_time) or np.any(steps < _TINY):
+        raise HydrosleighError(f"{name}: times and time steps must be 0 or at least {_TINY:.3g} in magnitude "
+                               "(subnormal numbers)")
     return t
 
 
 def symmetric_positive_definite(matrix, name: str, size: int, *, rtol: float = 1e-10) -> np.ndarray:
     """Validate a symmetric positive-definite ``size`` x ``size`` tensor and return it symmetrised."""
-    try:
-        array = np.array(matrix, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise InertiaError(f"{name} must be a {size}x{size} array of numbers") from exc
+    array = real_array(matrix, name, InertiaError)
     if array.shape != (size, size):
         raise InertiaError(f"{name} must have shape ({size}, {size}), got {array.shape}")
     if not np.all(np.isfinite(array)):
@@ -82,6 +134,47 @@ def symmetric_positive_definite(matrix, name: str, size: int, *, rtol: float = 1
             f"{name} is not positive definite (smallest eigenvalue {eigenvalues[0]:.6g})"
         )
     return array
+
+
+def rotation_matrix(value, name: str, *, leading: tuple = ()) -> np.ndarray:
+    """Rotation matrices ``leading + (3, 3)``: finite, orthogonal to ``ROTATION_TOLERANCE``
+    (``max |R^T R - 1|``) with determinant +1 (make them exact with
+    :func:`hydrosleigh.lie.se3.nearest_rotation`)."""
+    array = finite_array(value, name, leading + (3, 3))
+    defect = np.abs(np.einsum("...ki,...kj->...ij", array, array) - np.eye(3)).max(axis=(-2, -1))
+    if np.any(defect > ROTATION_TOLERANCE):
+        raise HydrosleighError(f"{name} is not a rotation matrix (max |R^T R - 1| = {float(np.max(defect)):.3g}, "
+                               f"more than {ROTATION_TOLERANCE:g})")
+    if np.any(np.linalg.det(array) <= 0.0):
+        raise HydrosleighError(f"{name} is not a rotation matrix (determinant -1: a reflection)")
+    return array
+
+
+def check_options(options, allowed, where: str) -> None:
+    """Refuse keyword options not in ``allowed``, naming them (and the nearest known one)."""
+    unknown = sorted(set(options) - set(allowed))
+    if unknown:
+        hints = [difflib.get_close_matches(u, list(allowed), n=1) for u in unknown]
+        named = ", ".join(f"{u!r}" + (f" (did you mean {h[0]!r}?)" if h else "") for u, h in zip(unknown, hints,
+                                                                                              strict=True))
+        raise HydrosleighError(f"{where}: unknown option{'s' if len(unknown) > 1 else ''} {named}; "
+                               f"known options: {', '.join(sorted(allowed))}")
+
+
+def checked_options(function):
+    """Decorate a function whose keyword-only parameters are its options: an unknown keyword is a
+    :class:`HydrosleighError` naming it instead of Python's TypeError. The signature is unchanged."""
+    parameters = inspect.signature(function).parameters
+    allowed = [n for n, p in parameters.items() if p.kind in (p.KEYWORD_ONLY, p.POSITIONAL_OR_KEYWORD)]
+    options = [n for n, p in parameters.items() if p.kind is p.KEYWORD_ONLY]
+
+    @functools.wraps(function)
+    def wrapper(*args, **kwargs):
+        if not set(kwargs) <= set(allowed):
+            check_options(kwargs, options, function.__name__)
+        return function(*args, **kwargs)
+
+    return wrapper
 
 
 def as_sequence(value) -> bool:

@@ -1,68 +1,49 @@
 """The numerical integration of EPS systems with reconstruction.
 
 The momentum equations of :class:`~hydrosleigh.eps.EPSSystem` are integrated together with the
-reconstruction ``g^-1 g' = hat(xi)`` (eq. E:Reconstruction_Equations; in the plane
-eq. E:Reconstruction_Equations_2D) by SciPy's ``solve_ivp`` or one of its step-by-step solvers.
-Initial data are given at ``t = 0``; a time grid may extend to negative times, which are reached by
-integrating backwards.
+reconstruction ``g^-1 g' = hat(xi)`` (eq. (1) of [1]_; in the plane eq. (8)) by one of SciPy's
+step-by-step solvers. Initial data are given at ``t = 0``; a time grid may extend to negative times,
+which are reached by integrating backwards. The state packing is :class:`hydrosleigh.lie.state.StateLayout`,
+shared with the batch integrator :mod:`hydrosleigh.batch_eps`.
+
+References
+----------
+.. [1] Yu. N. Fedorov and L. C. Garcia-Naranjo, "The hydrodynamic Chaplygin sleigh",
+   J. Phys. A: Math. Theor. 43 (2010) 434013, arXiv:1004.4484.
 """
 
 from __future__ import annotations
 
 import numpy as np
-import scipy.integrate
 
 from ._types import Trajectory, make_trajectory
-from ._validate import finite_float, time_grid
+from ._validate import checked_options, finite_array, finite_float, rotation_matrix, time_grid
 from .errors import HydrosleighError
-from .lie import se2, se3
+from .lie import se3
+from .lie.state import StateLayout
+
+__all__ = ["integrate", "INTEGRATORS", "initial_configuration"]
 
 _PROJECTABLE = ("RK23", "RK45", "DOP853")
-_METHODS = ("RK23", "RK45", "DOP853", "Radau", "BDF", "LSODA")
+INTEGRATORS = ("RK23", "RK45", "DOP853", "Radau", "BDF", "LSODA")
 
 
-def _state_layout(system):
-    """Pack/unpack helpers for the ODE state ``(mu, configuration)``."""
-    dim = system.dim
-    if system.algebra.name == "se2":
-
-        def rhs(t, y):
-            mu = y[:3]
-            xi = system.velocity(mu)
-            return np.concatenate([system.vector_field(mu, t), se2.reconstruction_rhs(y[3:6], xi)])
-
-        def initial(mu0, orientation0, position0):
-            return np.concatenate([mu0, [orientation0], position0])
-
-        def split(states):
-            return states[:, :3], states[:, 3], states[:, 4:6]
-
-        def tidy(y):
-            return y
-
-        return rhs, initial, split, tidy
-
-    def rhs(t, y):
-        mu = y[:dim]
-        xi = system.velocity(mu)
-        rotation = y[6:15].reshape(3, 3)
-        d_rotation, d_position = se3.reconstruction_rhs(rotation, xi)
-        return np.concatenate([system.vector_field(mu, t), d_rotation.ravel(), d_position])
-
-    def initial(mu0, orientation0, position0):
-        return np.concatenate([mu0, np.asarray(orientation0, dtype=np.float64).ravel(), position0])
-
-    def split(states):
-        return states[:, :6], states[:, 6:15].reshape(-1, 3, 3), states[:, 15:18]
-
-    def tidy(y):
-        # nearest rotation matrix (polar decomposition) keeps R in SO(3) when projecting
-        u, _, vt = np.linalg.svd(y[6:15].reshape(3, 3))
-        y = y.copy()
-        y[6:15] = (u @ vt).ravel()
-        return y
-
-    return rhs, initial, split, tidy
+def initial_configuration(layout: StateLayout, orientation0, position0, leading: tuple = ()):
+    """Validated initial orientations and positions (identity and origin when ``None``), with the
+    systems' leading shape ``leading``: angles ``leading`` or rotations ``leading + (3, 3)``, positions
+    ``leading + (2 | 3,)``."""
+    planar = layout.planar
+    if orientation0 is None:
+        orientation0 = np.zeros(leading) if planar else np.broadcast_to(np.eye(3), leading + (3, 3))
+    elif planar:
+        orientation0 = finite_array(orientation0, "orientation0", leading)
+    else:
+        orientation0 = se3.nearest_rotation(rotation_matrix(orientation0, "orientation0", leading=leading))
+    if position0 is None:
+        position0 = np.zeros(leading + (2 if planar else 3,))
+    else:
+        position0 = finite_array(position0, "position0", leading + (2 if planar else 3,))
+    return orientation0, position0
 
 
 def _integrate_one_way(rhs, y0, targets, method, rtol, atol, project, max_steps):
@@ -75,6 +56,8 @@ def _integrate_one_way(rhs, y0, targets, method, rtol, atol, project, max_steps)
     if targets.size == 0:
         return np.empty((0, y0.size))
     t_end = float(targets[-1])
+    import scipy.integrate  # imported when first used: `import hydrosleigh` stays free of it
+
     solver = getattr(scipy.integrate, method)(rhs, 0.0, y0, t_end, rtol=rtol, atol=atol)
     out = np.empty((targets.size, y0.size))
     filled = steps = 0
@@ -105,6 +88,7 @@ def _check_step_budget(steps: int, t_now: float, t_end: float, max_steps: int) -
         )
 
 
+@checked_options
 def integrate(
     system,
     xi0,
@@ -130,8 +114,10 @@ def integrate(
     orientation0, position0
         Initial configuration: ``phi0`` and ``(x0, y0)`` in the plane, a 3x3 rotation and ``x0`` in space
         (identity/zero by default).
-    method, rtol, atol
-        SciPy ``solve_ivp`` method and tolerances.
+    method : {"RK23", "RK45", "DOP853", "Radau", "BDF", "LSODA"}
+        SciPy's integrator (see :data:`INTEGRATORS`).
+    rtol, atol : float
+        Its relative and absolute tolerances (positive).
     project : bool
         After each step, project the momentum back onto the constraint subspace and the initial energy
         level (explicit Runge--Kutta methods only), and the rotation back onto SO(3). With forces that do
@@ -139,41 +125,45 @@ def integrate(
         rotation are projected.
     max_steps : int
         Bound on the steps in each direction of time; a grid that would need more is refused early.
+
+    Raises
+    ------
+    HydrosleighError
+        For bad input, naming the argument (unknown options included), and when the integration fails.
     """
-    if method not in _METHODS:
-        raise HydrosleighError(f"method must be one of {', '.join(_METHODS)}, got {method!r}")
+    if not isinstance(method, str) or method not in INTEGRATORS:
+        raise HydrosleighError(f"method must be one of {', '.join(INTEGRATORS)}, got {method!r}")
+    if not isinstance(project, bool | np.bool_):
+        raise HydrosleighError(f"project must be True or False, got {project!r}")
     if project and method not in _PROJECTABLE:
         raise HydrosleighError(f"project=True needs an explicit Runge-Kutta method ({', '.join(_PROJECTABLE)})")
     rtol = finite_float(rtol, "rtol", positive=True)
     atol = finite_float(atol, "atol", positive=True)
+    if isinstance(max_steps, bool) or not isinstance(max_steps, int | np.integer) or max_steps < 1:
+        raise HydrosleighError(f"max_steps must be a positive integer, got {max_steps!r}")
     t = time_grid(t)
     xi0 = system.check_initial_velocity(xi0)
-    planar = system.algebra.name == "se2"
-    if orientation0 is None:
-        orientation0 = 0.0 if planar else np.eye(3)
-    if position0 is None:
-        position0 = np.zeros(2 if planar else 3)
-    rhs, initial, split, tidy = _state_layout(system)
+    layout = StateLayout(system.algebra)
+    orientation0, position0 = initial_configuration(layout, orientation0, position0)
     mu0 = system.momentum(xi0)
-    y0 = initial(mu0, orientation0, np.asarray(position0, dtype=np.float64))
-    energy0 = float(system.energy(mu0))
+    y0 = layout.pack(mu0, orientation0, position0)
+    energy0 = float(system.energy(mu0)) if system.conservative else None
     dim = system.dim
-    conservative = system.conservative
+
+    def rhs(time, y):
+        mu = y[:dim]
+        return layout.rhs(y, system.vector_field(mu, time), system.velocity(mu))
+
     projector = None
     if project:
 
         def projector(y):
-            y = tidy(y)
-            y[:dim] = system.project(y[:dim], energy0 if conservative else None)
-            return y
+            return layout.with_momentum(y, system.project(y[:dim], energy0))
 
-    if isinstance(max_steps, bool) or not isinstance(max_steps, int | np.integer) or max_steps < 1:
-        raise HydrosleighError(f"max_steps must be a positive integer, got {max_steps!r}")
     forward = _integrate_one_way(rhs, y0, t[t > 0.0], method, rtol, atol, projector, int(max_steps))
     backward = _integrate_one_way(rhs, y0, t[t < 0.0][::-1], method, rtol, atol, projector, int(max_steps))[::-1]
     at_zero = y0[None, :] if np.any(t == 0.0) else np.empty((0, y0.size))
-    states = np.concatenate([backward, at_zero, forward])
-    mu, orientation, position = split(states)
+    mu, orientation, position = layout.unpack(np.concatenate([backward, at_zero, forward]))
     xi = system.velocity(mu)
     return make_trajectory(
         t=t,

@@ -8,6 +8,8 @@ from types import ModuleType
 from ..errors import HydrosleighError
 from . import se2, se3
 
+__all__ = ["Algebra", "ALGEBRAS", "get_algebra"]
+
 
 @dataclass(frozen=True)
 class Algebra:

@@ -2,11 +2,18 @@
 
 The bracket is the matrix commutator of :func:`hat`; in components (the planar case of the paper's
 se(3) bracket) ``[(w, V), (e, U)] = (0, w J U - e J V)`` with ``J`` the rotation by +90 degrees.
+
+References
+----------
+.. [1] Yu. N. Fedorov and L. C. Garcia-Naranjo, "The hydrodynamic Chaplygin sleigh",
+   J. Phys. A: Math. Theor. 43 (2010) 434013, arXiv:1004.4484.
 """
 
 from __future__ import annotations
 
 import numpy as np
+
+__all__ = ["DIM", "hat", "vee", "bracket", "ad", "ad_star", "trace_form", "reconstruction_rhs", "group_matrix"]
 
 DIM = 3
 
@@ -48,7 +55,7 @@ def ad_star(xi: np.ndarray, mu: np.ndarray) -> np.ndarray:
 
     .. math:: \\dot k = v_2 p_1 - v_1 p_2, \\quad \\dot p_1 = \\omega p_2, \\quad \\dot p_2 = -\\omega p_1
 
-    which is the planar Lie--Poisson system of section 2 of the reference paper.
+    which is the planar Lie--Poisson system of section 2 of [1]_.
     """
     xi = np.asarray(xi, dtype=np.float64)
     mu = np.asarray(mu, dtype=np.float64)
@@ -63,7 +70,7 @@ def trace_form(xi: np.ndarray) -> float:
 
 
 def reconstruction_rhs(config: np.ndarray, xi: np.ndarray) -> np.ndarray:
-    """Right-hand side of ``g^-1 g' = hat(xi)`` for ``g = (phi, x, y)`` (eq. E:Reconstruction_Equations_2D).
+    """Right-hand side of ``g^-1 g' = hat(xi)`` for ``g = (phi, x, y)`` (eq. (8) of [1]_).
 
     .. math:: \\dot\\phi = \\omega, \\quad \\dot x = v_1\\cos\\phi - v_2\\sin\\phi, \\quad
               \\dot y = v_1\\sin\\phi + v_2\\cos\\phi
