@@ -303,3 +303,22 @@ def test_unreachable_time_grid_is_refused_early():
         system.simulate([0.3, 1.0, 0.0], [0.0, 1e40])
     with pytest.raises(HydrosleighError, match="max_steps must be"):
         system.simulate([0.3, 1.0, 0.0], [0.0, 1.0], max_steps=0)
+
+
+def test_integrator_has_its_own_word():
+    """`integrator` names SciPy's solver; `method` stays its former name (scenario files) and the
+    trajectory's `method` says which one ran."""
+    system = EPSSystem.planar_sleigh(np.diag([2.0, 1.0, 3.0]) + 0.1)
+    t = np.linspace(0.0, 1.0, 3)
+    new = system.simulate([0.3, 1.0, 0.0], t, integrator="RK45")
+    old = system.simulate([0.3, 1.0, 0.0], t, method="RK45")
+    assert new.method == old.method == "RK45"
+    np.testing.assert_array_equal(new.mu, old.mu)
+    with pytest.raises(HydrosleighError, match="integrator must be one of"):
+        system.simulate([0.3, 1.0, 0.0], t, integrator="Euler")
+    with pytest.raises(HydrosleighError, match="not both"):
+        system.simulate([0.3, 1.0, 0.0], t, integrator="RK45", method="RK45")
+    from hydrosleigh import PlanarInertia, PlanarSleigh
+
+    sleigh = PlanarSleigh(PlanarInertia.from_matrix(system.inertia))
+    assert sleigh.trajectory(0.3, 1.0, t, method="numeric", integrator="RK23").method == "RK23"

@@ -5,6 +5,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 import hydrosleigh as hs
 
 
@@ -35,3 +37,31 @@ def test_python_dash_m_help():
     assert result.returncode == 0
     for command in ("simulate", "asymptotics", "added-inertia", "figures", "animate", "report"):
         assert command in result.stdout
+
+
+def _fresh(code: str) -> str:
+    env = dict(os.environ, PYTHONPATH=str(Path(hs.__file__).resolve().parents[1]))
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, env=env)
+    assert result.returncode == 0, result.stderr
+    return result.stdout.strip()
+
+
+def test_submodules_are_lazy_attributes():
+    """`import hydrosleigh as hs; hs.batch` works without `import hydrosleigh.batch`, and only then loads it."""
+    code = ("import sys, hydrosleigh as hs; names = ('batch', 'batch_eps', 'scenario', 'sweep', 'plots'); "
+            "before = [f'hydrosleigh.{n}' in sys.modules for n in names]; "
+            "mods = [getattr(hs, n).__name__ for n in names]; "
+            "print(before, mods, hs.added_inertia.__name__, hs.FrictionSleigh.__name__)")
+    out = _fresh(code)
+    assert out.startswith("[False, False, False, False, False]"), out
+    for name in ("batch", "batch_eps", "scenario", "sweep", "plots"):
+        assert f"'hydrosleigh.{name}'" in out
+    assert out.endswith("added_inertia FrictionSleigh")
+    assert {"EPSSystem", "added_inertia"} <= set(dir(hs))
+    with pytest.raises(AttributeError, match="no attribute 'nonexistent'"):
+        hs.nonexistent  # noqa: B018
+
+
+def test_import_does_not_load_the_integrators():
+    """scipy.integrate is imported when an integration runs, not by `import hydrosleigh`."""
+    assert _fresh("import sys, hydrosleigh; print('scipy.integrate' in sys.modules)") == "False"

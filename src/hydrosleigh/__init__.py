@@ -2,10 +2,23 @@
 
 The hydrodynamic Chaplygin sleigh of Fedorov and Garcia-Naranjo, the Euler--Poincare--Suslov equations on
 se(2)* and se(3)*, and added-inertia tensors of arbitrary shapes.
+
+Every submodule is an attribute of the package, imported when first used (``hs.batch``, ``hs.batch_eps``,
+``hs.scenario``, ``hs.sweep``, ``hs.plots``, ...): ``import hydrosleigh`` loads only the core, not the
+integrators, plotting or I/O.
 """
 
-from . import shapes
-from ._types import PlanarTrajectory, SpatialTrajectory, Trajectory
+import importlib
+import importlib.util
+
+from ._types import (
+    PlanarTrajectory,
+    PlanarTrajectoryBatch,
+    SpatialTrajectory,
+    SpatialTrajectoryBatch,
+    Trajectory,
+    TrajectoryBatch,
+)
 from .eps import EPSSystem
 from .errors import (
     ConstraintError,
@@ -15,11 +28,16 @@ from .errors import (
     ScenarioError,
     ShapeError,
 )
-from .inertia.added import added_inertia
-from .models.friction import FrictionSleigh
 from .sleigh import EllipticSleigh, PlanarInertia, PlanarSleigh, RigidSleigh
 
 __version__ = "0.1.0"
+
+# Public names defined in submodules that are imported on first access (they pull in SciPy's
+# integrators or the boundary-element solver).
+_LAZY_NAMES = {
+    "added_inertia": "hydrosleigh.inertia.added",
+    "FrictionSleigh": "hydrosleigh.models.friction",
+}
 
 __all__ = [
     "added_inertia",
@@ -33,6 +51,9 @@ __all__ = [
     "Trajectory",
     "PlanarTrajectory",
     "SpatialTrajectory",
+    "TrajectoryBatch",
+    "PlanarTrajectoryBatch",
+    "SpatialTrajectoryBatch",
     "HydrosleighError",
     "InertiaError",
     "ConstraintError",
@@ -40,3 +61,19 @@ __all__ = [
     "ScenarioError",
     "OptionalDependencyError",
 ]
+
+
+def __getattr__(name: str):
+    """Import a submodule (``hs.batch``) or a lazily defined name (``hs.added_inertia``) on first access."""
+    if name in _LAZY_NAMES:
+        value = getattr(importlib.import_module(_LAZY_NAMES[name]), name)
+    elif not name.startswith("_") and importlib.util.find_spec(f"{__name__}.{name}") is not None:
+        value = importlib.import_module(f"{__name__}.{name}")
+    else:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(__all__))

@@ -66,6 +66,14 @@ def real_array(value, name: str, error: type[HydrosleighError] = HydrosleighErro
     return np.array(array, dtype=np.float64)
 
 
+def _finite(array: np.ndarray, name: str, error: type[HydrosleighError], shown: bool = False) -> np.ndarray:
+    if not np.all(np.isfinite(array)):
+        raise error(f"{name} must be finite" + (f", got {array.tolist()}" if shown else ""))
+    if np.any(np.abs(array) > MAX_MAGNITUDE):
+        raise error(f"{name} {TOO_LARGE}")
+    return array
+
+
 def finite_array(value, name: str, shape: tuple | None = None,
                  error: type[HydrosleighError] = HydrosleighError) -> np.ndarray:
     """A finite float64 array of real numbers, of ``shape`` when given (``-1`` matches any length)."""
@@ -74,11 +82,7 @@ def finite_array(value, name: str, shape: tuple | None = None,
                               or any(want not in (-1, got) for want, got in zip(shape, array.shape, strict=True))):
         want = "x".join("n" if n == -1 else str(n) for n in shape) if shape else "a scalar"
         raise error(f"{name} must have shape {want}, got {array.shape}")
-    if not np.all(np.isfinite(array)):
-        raise error(f"{name} must be finite")
-    if np.any(np.abs(array) > MAX_MAGNITUDE):
-        raise error(f"{name} {TOO_LARGE}")
-    return array
+    return _finite(array, name, error)
 
 
 def finite_vector(value, name: str, length: int | None = None) -> np.ndarray:
@@ -87,11 +91,7 @@ def finite_vector(value, name: str, length: int | None = None) -> np.ndarray:
     if array.ndim != 1 or (length is not None and array.shape[0] != length):
         want = f"{length} numbers" if length is not None else "a flat sequence of numbers"
         raise HydrosleighError(f"{name} must be {want}, got shape {array.shape}")
-    if not np.all(np.isfinite(array)):
-        raise HydrosleighError(f"{name} must be finite, got {array.tolist()}")
-    if np.any(np.abs(array) > MAX_MAGNITUDE):
-        raise HydrosleighError(f"{name} {TOO_LARGE}")
-    return array
+    return _finite(array, name, HydrosleighError, shown=True)
 
 
 def time_grid(value, name: str = "t") -> np.ndarray:
@@ -119,10 +119,7 @@ def symmetric_positive_definite(matrix, name: str, size: int, *, rtol: float = 1
     array = real_array(matrix, name, InertiaError)
     if array.shape != (size, size):
         raise InertiaError(f"{name} must have shape ({size}, {size}), got {array.shape}")
-    if not np.all(np.isfinite(array)):
-        raise InertiaError(f"{name} must be finite")
-    if np.any(np.abs(array) > MAX_MAGNITUDE):
-        raise InertiaError(f"{name} {TOO_LARGE}")
+    _finite(array, name, InertiaError)
     scale = float(np.max(np.abs(array)))
     asymmetry = float(np.max(np.abs(array - array.T)))
     if asymmetry > rtol * max(scale, np.finfo(float).tiny):

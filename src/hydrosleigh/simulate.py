@@ -28,6 +28,17 @@ _PROJECTABLE = ("RK23", "RK45", "DOP853")
 INTEGRATORS = ("RK23", "RK45", "DOP853", "Radau", "BDF", "LSODA")
 
 
+def _integrator(integrator, method) -> str:
+    """The integrator's name from ``integrator`` or its former name ``method`` (not both)."""
+    if integrator is not None and method is not None:
+        raise HydrosleighError(f"give integrator or method (its former name), not both: {integrator!r}, {method!r}")
+    name, word = (integrator, "integrator") if method is None else (method, "method")
+    name = "DOP853" if name is None else name
+    if not isinstance(name, str) or name not in INTEGRATORS:
+        raise HydrosleighError(f"{word} must be one of {', '.join(INTEGRATORS)}, got {name!r}")
+    return name
+
+
 def initial_configuration(layout: StateLayout, orientation0, position0, leading: tuple = ()):
     """Validated initial orientations and positions (identity and origin when ``None``), with the
     systems' leading shape ``leading``: angles ``leading`` or rotations ``leading + (3, 3)``, positions
@@ -46,7 +57,7 @@ def initial_configuration(layout: StateLayout, orientation0, position0, leading:
     return orientation0, position0
 
 
-def _integrate_one_way(rhs, y0, targets, method, rtol, atol, project, max_steps):
+def _integrate_one_way(rhs, y0, targets, integrator, rtol, atol, project, max_steps):
     """States at ``targets`` (sorted away from 0, all of one sign) integrating from ``t = 0``.
 
     SciPy's solver is stepped here (as ``solve_ivp`` does) so that ``project`` can act after each step and
@@ -58,7 +69,7 @@ def _integrate_one_way(rhs, y0, targets, method, rtol, atol, project, max_steps)
     t_end = float(targets[-1])
     import scipy.integrate  # imported when first used: `import hydrosleigh` stays free of it
 
-    solver = getattr(scipy.integrate, method)(rhs, 0.0, y0, t_end, rtol=rtol, atol=atol)
+    solver = getattr(scipy.integrate, integrator)(rhs, 0.0, y0, t_end, rtol=rtol, atol=atol)
     out = np.empty((targets.size, y0.size))
     filled = steps = 0
     direction = np.sign(t_end)
@@ -96,11 +107,12 @@ def integrate(
     *,
     orientation0=None,
     position0=None,
-    method: str = "DOP853",
+    integrator: str | None = None,
     rtol: float = 1e-10,
     atol: float = 1e-12,
     project: bool = False,
     max_steps: int = 500_000,
+    method: str | None = None,
 ) -> Trajectory:
     """Integrate an :class:`~hydrosleigh.eps.EPSSystem` from the body velocity ``xi0`` at ``t = 0``.
 
@@ -114,8 +126,9 @@ def integrate(
     orientation0, position0
         Initial configuration: ``phi0`` and ``(x0, y0)`` in the plane, a 3x3 rotation and ``x0`` in space
         (identity/zero by default).
-    method : {"RK23", "RK45", "DOP853", "Radau", "BDF", "LSODA"}
-        SciPy's integrator (see :data:`INTEGRATORS`).
+    integrator : {"DOP853", "RK23", "RK45", "Radau", "BDF", "LSODA"}
+        SciPy's integrator (see :data:`INTEGRATORS`); DOP853 by default. The trajectory's ``method`` is its
+        name.
     rtol, atol : float
         Its relative and absolute tolerances (positive).
     project : bool
@@ -125,18 +138,21 @@ def integrate(
         rotation are projected.
     max_steps : int
         Bound on the steps in each direction of time; a grid that would need more is refused early.
+    method : str, optional
+        The former name of ``integrator`` (scenario files call it ``[integration] method``); give one of
+        the two. (``PlanarSleigh.trajectory``'s ``method`` chooses exact or numeric; its ``integrator``
+        option comes here.)
 
     Raises
     ------
     HydrosleighError
         For bad input, naming the argument (unknown options included), and when the integration fails.
     """
-    if not isinstance(method, str) or method not in INTEGRATORS:
-        raise HydrosleighError(f"method must be one of {', '.join(INTEGRATORS)}, got {method!r}")
+    integrator = _integrator(integrator, method)
     if not isinstance(project, bool | np.bool_):
         raise HydrosleighError(f"project must be True or False, got {project!r}")
-    if project and method not in _PROJECTABLE:
-        raise HydrosleighError(f"project=True needs an explicit Runge-Kutta method ({', '.join(_PROJECTABLE)})")
+    if project and integrator not in _PROJECTABLE:
+        raise HydrosleighError(f"project=True needs an explicit Runge-Kutta integrator ({', '.join(_PROJECTABLE)})")
     rtol = finite_float(rtol, "rtol", positive=True)
     atol = finite_float(atol, "atol", positive=True)
     if isinstance(max_steps, bool) or not isinstance(max_steps, int | np.integer) or max_steps < 1:
@@ -160,8 +176,8 @@ def integrate(
         def projector(y):
             return layout.with_momentum(y, system.project(y[:dim], energy0))
 
-    forward = _integrate_one_way(rhs, y0, t[t > 0.0], method, rtol, atol, projector, int(max_steps))
-    backward = _integrate_one_way(rhs, y0, t[t < 0.0][::-1], method, rtol, atol, projector, int(max_steps))[::-1]
+    forward = _integrate_one_way(rhs, y0, t[t > 0.0], integrator, rtol, atol, projector, int(max_steps))
+    backward = _integrate_one_way(rhs, y0, t[t < 0.0][::-1], integrator, rtol, atol, projector, int(max_steps))[::-1]
     at_zero = y0[None, :] if np.any(t == 0.0) else np.empty((0, y0.size))
     mu, orientation, position = layout.unpack(np.concatenate([backward, at_zero, forward]))
     xi = system.velocity(mu)
@@ -174,5 +190,5 @@ def integrate(
         position=position,
         energy=system.energy(mu),
         constraint_residual=system.constraint_residual(xi),
-        method=method,
+        method=integrator,
     )
