@@ -67,12 +67,28 @@ from __future__ import annotations
 import numpy as np
 
 __all__ = [
+    "MOTIONS",
     "gyroscopic_matrix",
     "reduced_rhs",
     "energy",
     "critical_energy",
     "tangent_point",
+    "ellipse_basis",
+    "Parameters",
+    "parameters",
+    "angle",
+    "heading",
+    "velocities",
+    "period",
+    "rotation_per_period",
+    "limit_velocities",
 ]
+
+#: Motion codes of :func:`parameters`, indexing their names.
+REST, EQUILIBRIUM, PERIODIC, ASYMPTOTIC, CRITICAL = range(5)
+MOTIONS = ("rest", "equilibrium", "periodic", "asymptotic", "critical")
+# data within this relative distance of the shifted line (or of the critical energy, in A - |nu|) are on it
+ON_LINE = 8.0 * float(np.finfo(np.float64).eps)
 
 
 def gyroscopic_matrix(kappa, c1, c2):
@@ -125,3 +141,209 @@ def tangent_point(J, L1, L2, M, Z, chi):
     """
     E = J * Z * Z + 2.0 * L1 * L2 * Z + M * L1 * L1
     return chi * (M * L1 + L2 * Z) / E, chi * (L1 * L2 + J * Z) / E
+
+
+def ellipse_basis(J, L1, L2, M, Z):
+    """The ``K``-orthonormal basis ``e1, e2`` of the energy ellipses (module docstring), as
+    ``(e1_omega, e1_v1, e2_omega, e2_v1)``: ``e1 = (-Z, L1)/sqrt(E)``,
+    ``e2 = (Z L2 + M L1, L1 L2 + Z J)/sqrt(D E)``; for ``E = 0``, ``e1 = (1, 0)/sqrt(J)``,
+    ``e2 = -(L2, J)/sqrt(J D)``. Both satisfy ``Omega K e1 = -sqrt(D) e2``."""
+    D = M * J - L2 * L2
+    E = J * Z * Z + 2.0 * L1 * L2 * Z + M * L1 * L1
+    positive = E > 0.0
+    root_e = np.sqrt(np.where(positive, E, 1.0))
+    root_d = np.sqrt(D)
+    root_j = np.sqrt(J)
+    return (np.where(positive, -Z / root_e, 1.0 / root_j), np.where(positive, L1 / root_e, 0.0),
+            np.where(positive, (Z * L2 + M * L1) / (root_d * root_e), -L2 / (root_j * root_d)),
+            np.where(positive, (L1 * L2 + Z * J) / (root_d * root_e), -root_j / root_d))
+
+
+class Parameters(tuple):
+    """``(motion, A, nu, rate, psi0, branch, R0, e1w, e1v, e2w, e2v)`` of :func:`parameters`."""
+
+    __slots__ = ()
+    _fields = ("motion", "A", "nu", "rate", "psi0", "branch", "R0", "e1w", "e1v", "e2w", "e2v")
+
+    def __new__(cls, *values):
+        return super().__new__(cls, values)
+
+    def __getattr__(self, name):
+        try:
+            return self[self._fields.index(name)]
+        except ValueError:
+            raise AttributeError(name) from None
+
+
+def _safe(x):
+    return np.where(x != 0.0, x, 1.0)
+
+
+def parameters(J, L1, L2, M, Z, chi, omega0, v10) -> Parameters:
+    """Regime and phase of the motion through ``(omega0, v10)`` at ``t = 0`` (module docstring).
+
+    ``motion`` is a code of :data:`MOTIONS`; ``rate`` is ``Omega_p``, ``lambda`` or ``A`` (periodic,
+    asymptotic, critical), so that ``psi = psi0 + rate t``; ``branch`` is ``s = sign nu`` (periodic,
+    critical) or the arc ``sigma = sign W`` (asymptotic). The phase is found without cancellation from
+    ``p = x^T K e1 = R0 cos theta0`` and ``W0 = L1 omega0 + Z v10 - chi``:
+
+    * periodic: ``psi0 = atan2(-Omega_p cos theta0, mu s sin theta0 - A)``;
+    * asymptotic: ``sinh psi0 = lambda sqrt(D) p / (R0 |W0|)``;
+    * critical: ``psi0 = sqrt(E/D) p / |W0|``.
+    """
+    D = M * J - L2 * L2
+    E = J * Z * Z + 2.0 * L1 * L2 * Z + M * L1 * L1
+    e1w, e1v, e2w, e2v = ellipse_basis(J, L1, L2, M, Z)
+    k1 = (J * e1w - L2 * e1v, M * e1v - L2 * e1w)  # K e1
+    k2 = (J * e2w - L2 * e2v, M * e2v - L2 * e2w)
+    p = omega0 * k1[0] + v10 * k1[1]
+    q = omega0 * k2[0] + v10 * k2[1]
+    R0 = np.hypot(p, q)
+    cos0, sin0 = p / _safe(R0), q / _safe(R0)
+    A = np.sqrt(2.0 * energy(J, L2, M, omega0, v10) * E) / D
+    nu = chi / np.sqrt(D)
+    mu = np.abs(nu)
+    s = np.where(nu >= 0.0, 1.0, -1.0)
+    W0 = L1 * omega0 + Z * v10 - chi
+    on_line = np.abs(W0) <= ON_LINE * (np.abs(L1 * omega0) + np.abs(Z * v10) + np.abs(chi))
+    gap = (A - mu) * (A + mu)  # A^2 - nu^2
+    critical = np.abs(A - mu) <= ON_LINE * np.maximum(A, mu)
+    periodic = ~critical & (A < mu)
+    omega_p = np.sqrt(np.where(periodic, -gap, 0.0))
+    lam = np.sqrt(np.where(~critical & ~periodic, gap, 0.0))
+    abs_w = _safe(np.abs(W0))
+    psi_periodic = np.arctan2(-omega_p * cos0, mu * s * sin0 - A)
+    psi_asymptotic = np.arcsinh(lam * np.sqrt(D) * p / (_safe(R0) * abs_w))
+    psi_critical = np.sqrt(E / D) * p / abs_w
+    motion = np.select([R0 == 0.0, on_line, critical, periodic], [REST, EQUILIBRIUM, CRITICAL, PERIODIC], ASYMPTOTIC)
+    rate = np.select([motion == PERIODIC, motion == ASYMPTOTIC, motion == CRITICAL], [omega_p, lam, A], 0.0)
+    psi0 = np.select([motion == PERIODIC, motion == ASYMPTOTIC, motion == CRITICAL],
+                     [psi_periodic, psi_asymptotic, psi_critical], 0.0)
+    branch = np.where(motion == ASYMPTOTIC, np.where(W0 > 0.0, 1.0, -1.0), s)
+    return Parameters(motion, A, nu, rate, psi0, branch, R0, e1w, e1v, e2w, e2v)
+
+
+def _one_minus_sech(psi):
+    """``1 - sech psi = expm1(-|psi|)^2 / (1 + exp(-2|psi|))``, without cancellation."""
+    a = np.abs(psi)
+    return np.expm1(-a) ** 2 / (1.0 + np.exp(-2.0 * a))
+
+
+def _sech(psi):
+    e = np.exp(-np.abs(psi))
+    return 2.0 * e / (1.0 + e * e)
+
+
+def _asymptotic_denominator(A, nu, sigma, psi):
+    """``A + sigma nu sech psi = lambda^2/(A - sigma nu) - sigma nu (1 - sech psi)``: a sum of
+    non-negative terms when ``sigma nu < 0`` (no cancellation near the critical energy)."""
+    return (A - np.abs(nu)) * (A + np.abs(nu)) / (A - sigma * nu) - sigma * nu * _one_minus_sech(psi)
+
+
+def angle(motion, A, nu, rate, branch, psi):
+    """``(cos theta, sin theta)`` at the phase ``psi`` in each regime (module docstring):
+
+    * periodic: ``cos theta = -Omega_p sin psi / (mu + A cos psi)``,
+      ``sin theta = s (A + mu cos psi)/(mu + A cos psi)``;
+    * asymptotic: ``cos theta = lambda tanh psi / d``, ``sin theta = (sigma A sech psi + nu)/d``,
+      ``d = A + sigma nu sech psi``;
+    * critical: ``cos theta = 2 psi/(1 + psi^2)``, ``sin theta = s (psi^2 - 1)/(psi^2 + 1)``.
+    """
+    mu = np.abs(nu)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        den_p = mu + A * np.cos(psi)
+        den_a = _asymptotic_denominator(A, nu, branch, psi)
+        r2 = 1.0 / np.hypot(1.0, psi) ** 2
+        cos_t = np.select([motion == PERIODIC, motion == ASYMPTOTIC, motion == CRITICAL],
+                          [-rate * np.sin(psi) / den_p, rate * np.tanh(psi) / den_a, 2.0 * psi * r2], 0.0)
+        sin_t = np.select([motion == PERIODIC, motion == ASYMPTOTIC, motion == CRITICAL],
+                          [branch * (A + mu * np.cos(psi)) / den_p, (branch * A * _sech(psi) + nu) / den_a,
+                           branch * (1.0 - 2.0 * r2)], 0.0)
+    return cos_t, sin_t
+
+
+def _log1p_over(a, u):
+    """``log1p(a u) / a``, equal to ``u`` at ``a = 0``."""
+    au = a * u
+    return np.where(au == 0.0, u, np.log1p(au) / _safe(a))
+
+
+def _arctan_over(a, w):
+    """``arctan(a w) / a``, equal to ``w`` at ``a = 0``."""
+    aw = a * w
+    return np.where(aw == 0.0, w, np.arctan(aw) / _safe(a))
+
+
+def _quadratures(motion, A, nu, rate, branch, psi0, t):
+    """``int_0^t cos theta dt`` and ``int_0^t sin theta dt`` in closed form (module docstring).
+
+    Periodic, with ``k = Omega_p/(mu + A)`` and ``G = (mu + A)(1 + k)^2 + 2A cos psi``:
+    ``int cos = log1p(A (cos psi - cos psi0)/(mu + A cos psi0)) / A`` and
+    ``int sin = s [A t/(mu + Omega_p) - 2 (arctan(A w) - arctan(A w0))/A]``, ``w = -2 sin psi / G``
+    (the periodic part of ``theta``, no cancellation for small ``A``). Asymptotic:
+    ``int cos = [log cosh psi - log cosh psi0 + log(d/d0)]/A``,
+    ``int sin = [nu t + 2 sigma (arctan(k tanh(psi/2)) - arctan(k tanh(psi0/2)))]/A`` with
+    ``k = lambda/(A + sigma nu)``. Critical: ``int cos = [log(1+psi^2) - log(1+psi0^2)]/A``,
+    ``int sin = s [t - 2 (arctan psi - arctan psi0)/A]``.
+    """
+    psi = psi0 + rate * t
+    mu = np.abs(nu)
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        # periodic
+        d_cos = -2.0 * np.sin(0.5 * (psi + psi0)) * np.sin(0.5 * rate * t)
+        cos_p = _log1p_over(A, d_cos / (mu + A * np.cos(psi0)))
+        k_p = rate / (mu + A)
+        g = (mu + A) * (1.0 + k_p) ** 2
+        w, w0 = -2.0 * np.sin(psi) / (g + 2.0 * A * np.cos(psi)), -2.0 * np.sin(psi0) / (g + 2.0 * A * np.cos(psi0))
+        sin_p = branch * (A * t / (mu + rate) - 2.0 * (_arctan_over(A, w) - _arctan_over(A, w0)))
+        # asymptotic
+        safe_a = _safe(A)
+        log_cosh = lambda x: np.abs(x) + np.log1p(np.exp(-2.0 * np.abs(x)))  # noqa: E731 (+ log 2, cancels)
+        ratio = np.log(_asymptotic_denominator(A, nu, branch, psi) / _asymptotic_denominator(A, nu, branch, psi0))
+        cos_a = (log_cosh(psi) - log_cosh(psi0) + ratio) / safe_a
+        k_a = rate / _safe(A + branch * nu)
+        sin_a = (nu * t + 2.0 * branch * (np.arctan(k_a * np.tanh(0.5 * psi)) - np.arctan(k_a * np.tanh(0.5 * psi0))))
+        sin_a = sin_a / safe_a
+        # critical
+        cos_c = 2.0 * (np.log(np.hypot(1.0, psi)) - np.log(np.hypot(1.0, psi0))) / safe_a
+        sin_c = branch * (t - 2.0 * (np.arctan(psi) - np.arctan(psi0)) / safe_a)
+    kinds = [motion == PERIODIC, motion == ASYMPTOTIC, motion == CRITICAL]
+    return np.select(kinds, [cos_p, cos_a, cos_c], 0.0), np.select(kinds, [sin_p, sin_a, sin_c], 0.0)
+
+
+def velocities(prm: Parameters, cos_t, sin_t):
+    """``(omega, v1) = R0 (e1 cos theta + e2 sin theta)``."""
+    return (prm.R0 * (prm.e1w * cos_t + prm.e2w * sin_t), prm.R0 * (prm.e1v * cos_t + prm.e2v * sin_t))
+
+
+def heading(prm: Parameters, t, omega0=0.0):
+    """``phi(t) - phi(0) = R0 [e1_omega int cos theta + e2_omega int sin theta]`` (exact; for the rest
+    and equilibrium codes, ``omega0 t``)."""
+    int_cos, int_sin = _quadratures(prm.motion, prm.A, prm.nu, prm.rate, prm.branch, prm.psi0, t)
+    moving = (prm.motion == PERIODIC) | (prm.motion == ASYMPTOTIC) | (prm.motion == CRITICAL)
+    return np.where(moving, prm.R0 * (prm.e1w * int_cos + prm.e2w * int_sin), omega0 * t)
+
+
+def period(prm: Parameters):
+    """``2 pi / Omega_p`` in the periodic regime (``nan`` elsewhere)."""
+    return np.where(prm.motion == PERIODIC, 2.0 * np.pi / _safe(prm.rate), np.nan)
+
+
+def rotation_per_period(prm: Parameters):
+    """The heading's change over one period, ``2 pi s R0 e2_omega A / (Omega_p (mu + Omega_p))``
+    (``int cos`` vanishes over a period, ``int sin`` gains ``s A T/(mu + Omega_p)``). Without
+    cancellation: ``= 2 pi s c1 (|nu|/Omega_p - 1)`` with ``c1`` of eq. (21) of [1]."""
+    prm_rate = _safe(prm.rate)
+    value = 2.0 * np.pi * prm.branch * prm.R0 * prm.e2w * prm.A / (prm_rate * (np.abs(prm.nu) + prm_rate))
+    return np.where(prm.motion == PERIODIC, value, np.nan)
+
+
+def limit_velocities(prm: Parameters):
+    """``(omega, v1)`` for ``t -> -inf`` and ``t -> +inf``, ``((w-, v-), (w+, v+))``: the equilibria
+    ``cos theta = -+lambda/A``, ``sin theta = nu/A`` (asymptotic) or the point of tangency
+    ``cos theta = 0``, ``sin theta = s`` (critical, both limits)."""
+    safe_a = _safe(prm.A)
+    critical = prm.motion == CRITICAL
+    c_future = np.where(critical, 0.0, prm.rate / safe_a)
+    s_lim = np.where(critical, prm.branch, prm.nu / safe_a)
+    return velocities(prm, -c_future, s_lim), velocities(prm, c_future, s_lim)

@@ -33,13 +33,53 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validate import finite_float, finite_vector
+from .._types import PlanarTrajectory
+from .._validate import finite_float, finite_vector, time_grid
 from ..eps import EPSSystem
+from ..errors import HydrosleighError
 from ..forces import GyroscopicForce
 from ..kernels import circulation as kc
+from ..kernels import circulation_paths as kp
+from ..sleigh.asymptotics import Asymptotics, asymptotic_data
+from ..sleigh.planar import PlanarSleigh
 from ..sleigh.planar_inertia import PlanarInertia
+from ..sleigh.trajectory import uniform_positions
 
-__all__ = ["CirculationSleigh", "circulatory_force", "chaplygin_lamb_body", "conformal_center_value"]
+__all__ = ["CirculationSleigh", "CirculationAsymptotics", "circulatory_force", "chaplygin_lamb_body",
+           "conformal_center_value"]
+
+# the zero-circulation regimes under the names of the circulation regimes (the motion is the same)
+_ZERO_CHI_MOTION = {"transition": "asymptotic", "equilibrium": "equilibrium", "rest": "rest",
+                    "all-equilibria": "all-equilibria"}
+
+
+@dataclass(frozen=True)
+class CirculationAsymptotics(Asymptotics):
+    """:class:`~hydrosleigh.sleigh.asymptotics.Asymptotics` with the fields of the motion with
+    circulation (``None`` where undefined).
+
+    ``motion`` ("periodic", "asymptotic", "critical", "equilibrium", "rest", "all-equilibria");
+    ``critical_energy`` ``D (kappa c1)^2 / (2E)`` (``None`` when ``E = 0``: every motion periodic or an
+    equilibrium); ``period``, ``rotation_per_period``; ``drift_center`` (the point the periodic path
+    turns about) or ``drift_velocity`` (its mean velocity when the rotation per period is a multiple of
+    ``2 pi``); ``past_radius``, ``future_radius`` of the limit circles.
+    """
+
+    motion: str | None = None
+    critical_energy: float | None = None
+    period: float | None = None
+    rotation_per_period: float | None = None
+    drift_center: tuple | None = None
+    drift_velocity: tuple | None = None
+    past_radius: float | None = None
+    future_radius: float | None = None
+
+    def as_dict(self) -> dict:
+        data = super().as_dict()
+        for key in ("drift_center", "drift_velocity"):
+            if data[key] is not None:
+                data[key] = list(data[key])
+        return data
 
 
 def conformal_center_value(value, name: str = "conformal_center") -> tuple[float, float]:
@@ -162,3 +202,97 @@ class CirculationSleigh:
     @functools.cached_property
     def _engine(self) -> EPSSystem:
         return EPSSystem.planar_sleigh(self.inertia.matrix).with_forces(self._force)
+
+    # -- motion -------------------------------------------------------------------------------------
+    @functools.cached_property
+    def _plain(self) -> PlanarSleigh:
+        return PlanarSleigh(self.inertia)
+
+    def parameters(self, omega0, v10) -> kc.Parameters:
+        """Regime and phase of the motion through ``(omega0, v10)``
+        (:func:`hydrosleigh.kernels.circulation.parameters`)."""
+        return kc.parameters(*self._constants(), self.chi, finite_float(omega0, "omega0"), finite_float(v10, "v10"))
+
+    def motion(self, omega0, v10) -> str:
+        """"periodic", "asymptotic", "critical", "equilibrium" or "rest" (the zero-circulation names
+        mapped likewise when ``kappa c1 = 0``)."""
+        if self.chi == 0.0:
+            return _ZERO_CHI_MOTION[self._plain.solution(omega0, v10).regime]
+        return kc.MOTIONS[int(self.parameters(omega0, v10).motion)]
+
+    def trajectory(self, omega0, v10, t, phi0=0.0, x0=0.0, y0=0.0, method="exact", **options) -> PlanarTrajectory:
+        """The motion sampled at ``t`` from the state at ``t = 0``.
+
+        ``method="exact"``: closed-form ``omega, v1, phi`` and the quadrature of
+        :mod:`hydrosleigh.kernels.circulation_paths` for ``x, y`` (periodic motion by the group property
+        of one period, so any ``|t|``); ``method="numeric"``: the EPS engine with the circulatory force
+        (``options`` go to :func:`hydrosleigh.simulate.integrate`). With ``kappa = 0`` this is
+        :meth:`PlanarSleigh.trajectory` itself; with ``kappa c1 = 0`` the motion is that of the sleigh
+        without circulation (only the blade's reaction differs).
+        """
+        if self.kappa == 0.0:
+            return self._plain.trajectory(omega0, v10, t, phi0, x0, y0, method=method, **options)
+        t = time_grid(t)
+        omega0, v10 = finite_float(omega0, "omega0"), finite_float(v10, "v10")
+        phi0, x0, y0 = finite_float(phi0, "phi0"), finite_float(x0, "x0"), finite_float(y0, "y0")
+        if method == "numeric":
+            return self._engine.simulate([omega0, v10, 0.0], t, orientation0=phi0, position0=[x0, y0], **options)
+        if method != "exact":
+            raise HydrosleighError(f"method must be 'exact' or 'numeric', got {method!r}")
+        if options:
+            raise HydrosleighError(f"unknown options for method='exact': {', '.join(sorted(options))}")
+        omega, v1, phi, x, y = self._exact_state(omega0, v10, t, phi0, x0, y0)
+        xi = np.stack([omega, v1, np.zeros_like(omega)], axis=1)
+        engine = self._engine
+        mu = engine.momentum(xi)
+        return PlanarTrajectory(
+            t=t, xi=xi, mu=mu, multipliers=engine.multipliers(mu, t), orientation=phi,
+            position=np.stack([x, y], axis=1), energy=np.full(t.shape, float(self.energy(omega0, v10))),
+            constraint_residual=np.zeros((t.size, 1)), method="exact",
+        )
+
+    def _exact_state(self, omega0, v10, t, phi0, x0, y0):
+        if self.chi == 0.0:
+            run = self._plain.trajectory(omega0, v10, t, phi0, x0, y0)
+            return run.omega, run.v1, run.phi, run.x, run.y
+        prm = self.parameters(omega0, v10)
+        if prm.motion in (kc.REST, kc.EQUILIBRIUM):
+            phi, x, y = uniform_positions(omega0, v10, t, phi0, x0, y0)
+            return np.full(t.shape, omega0), np.full(t.shape, v10), phi, x, y
+        omega, v1 = kc.velocities(prm, *kc.angle(prm.motion, prm.A, prm.nu, prm.rate, prm.branch,
+                                                  prm.psi0 + prm.rate * t))
+        d_phi, z = kp.positions(prm, t)
+        z = complex(x0, y0) + np.exp(1j * phi0) * z
+        return omega, v1, phi0 + d_phi, z.real, z.imag
+
+    # -- asymptotic data ------------------------------------------------------------------------------
+    def asymptotics(self, omega0=None, v10=None, phi0=0.0, x0=0.0, y0=0.0) -> CirculationAsymptotics:
+        """The asymptotic data of :meth:`PlanarSleigh.asymptotics` with the circulation fields of
+        :class:`CirculationAsymptotics`; with ``kappa c1 = 0`` the zero-circulation data unchanged."""
+        critical = self.critical_energy
+        extra = {"critical_energy": critical if np.isfinite(critical) else None}
+        if self.chi == 0.0:
+            base = self._plain.asymptotics(omega0, v10, phi0, x0, y0).__dict__
+            if base["regime"] is not None:
+                extra["motion"] = _ZERO_CHI_MOTION[base["regime"]]
+                if base["regime"] in ("transition", "equilibrium"):
+                    extra.update(past_radius=base["radius"], future_radius=base["radius"])
+            return CirculationAsymptotics(**base, **extra)
+        data = asymptotic_data(self.inertia)
+        data.update(radius=None, center_point=None, center_distance=None, turning_angle=None, loops=None,
+                    limit_rotation=None, past_rotation=None)
+        if (omega0 is None) != (v10 is None):
+            raise HydrosleighError("asymptotics: give both omega0 and v10, or neither")
+        if omega0 is not None:
+            prm = self.parameters(omega0, v10)
+            summary = kp.motion_summary(prm, float(omega0), float(v10), finite_float(phi0, "phi0"),
+                                        finite_float(x0, "x0"), finite_float(y0, "y0"))
+            data.update(energy=float(self.energy(omega0, v10)), A=float(prm.A), regime=summary["motion"])
+            if prm.motion in (kc.ASYMPTOTIC, kc.CRITICAL):
+                data.update(time_shift=float(-prm.psi0 / prm.rate))
+                if prm.motion == kc.ASYMPTOTIC:
+                    data.update(sigma=int(prm.branch))
+            data.update({key: summary.pop(key) for key in ("limit_centers", "center_distance", "limit_rotation",
+                                                           "past_rotation")})
+            extra.update(summary)
+        return CirculationAsymptotics(**data, **extra)
