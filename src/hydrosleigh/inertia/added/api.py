@@ -26,12 +26,13 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..._validate import finite_float
-from ...errors import HydrosleighError, ShapeError
-from ...shapes import PLANAR_SHAPES, SPATIAL_SHAPES, Circle, Ellipse, Ellipsoid, Mesh
+from ...errors import HydrosleighError, InertiaError, ShapeError
+from ...shapes import PLANAR_SHAPES, SPATIAL_SHAPES, Circle, Ellipse, Ellipsoid, Mesh, Polygon
 from ..transport import planar_transport_matrix, spatial_transport_matrix
 from .boundary_integral import boundary_integral_added_inertia
 from .ellipse import ellipse_added_inertia
 from .ellipsoid import ellipsoid_added_inertia
+from .polygon import polygon_outline
 
 __all__ = ["AddedInertia", "added_inertia", "METHODS", "PLANAR_LABELS", "SPATIAL_LABELS"]
 
@@ -163,8 +164,9 @@ def added_inertia(shape, density: float = 1.0, method: str = "auto", *, nodes: i
     if chosen == "closed-form":
         matrix = _closed_form(shape)
     elif chosen == "boundary-integral":
-        solution = boundary_integral_added_inertia(shape.boundary(), 1.0, nodes=nodes, rtol=rtol,
-                                                   max_nodes=max_nodes)
+        boundary = polygon_outline(shape.vertices) if isinstance(shape, Polygon) else shape.boundary()
+        solution = boundary_integral_added_inertia(boundary, 1.0, nodes=nodes, rtol=rtol,
+                                                   max_nodes=max_nodes, on_unconverged="raise")
         matrix, error, count = solution.matrix, solution.error_estimate, solution.nodes
     else:
         from .capytaine_backend import capytaine_added_inertia
@@ -172,4 +174,9 @@ def added_inertia(shape, density: float = 1.0, method: str = "auto", *, nodes: i
         mesh = shape if isinstance(shape, Mesh) else shape.to_mesh(mesh_resolution)
         matrix = capytaine_added_inertia(mesh.vertices, mesh.faces, 1.0, rotation_center)
         error, count = None, int(mesh.faces.shape[0])
-    return AddedInertia(_readonly(density * matrix), labels, chosen, error, count, density)
+    with np.errstate(over="ignore"):
+        matrix = density * matrix
+    if not np.all(np.isfinite(matrix)):
+        raise InertiaError(f"density {density:g} times the added inertia of the {type(shape).__name__} "
+                           f"overflows float64")
+    return AddedInertia(_readonly(matrix), labels, chosen, error, count, density)

@@ -18,172 +18,46 @@ second-kind equation (Colton & Kress, *Integral Equation Methods in Scattering T
 
 uniquely solvable on a smooth curve (``1/2`` is not an eigenvalue of the double-layer operator).
 
-Discretisation. On a smooth curve ``z(t)``, ``t_j = j pi/n`` (``N = 2n`` nodes): the double-layer kernel
-is smooth (its diagonal is ``-kappa |z'| / 4 pi``) and takes the trapezoidal rule; the single layer is
-split as ``L1(t,s) log(4 sin^2((t-s)/2)) + L2(t,s)`` and the logarithm takes Kress's weights
-
-.. math::
-    R_j(t) = -\\frac{2\\pi}{n}\\sum_{m=1}^{n-1}\\frac{\\cos m(t-t_j)}{m} - \\frac{\\pi}{n^2}\\cos n(t-t_j)
-
-(R. Kress, *Linear Integral Equations*, 3rd ed., 2014, § 12.3; Kress, Math. Comput. Modelling 15, 1991).
-Both converge exponentially for analytic curves. A curve with corners is reparametrised on each smooth
-segment by Kress's sigmoidal grading ``w`` of order ``p`` (Kress, Numer. Math. 58, 1990, 145-161), which
-clusters the nodes at the corners so that the integrands vanish there to order ``p``; the corner nodes
-drop out and the same quadratures apply, converging algebraically at a rate measured in the tests.
+Discretisation: :mod:`.nystrom` (Kress's quadratures, graded at corners; R. Kress, *Linear Integral
+Equations*, 3rd ed., 2014, § 12.3; Kress, Numer. Math. 58 (1990) 145-161) and, for polygons,
+:mod:`.polygon` (collinear vertices merged, graded at the true corners only). Each solve is done on the
+curve moved to its arc-length centroid and scaled to unit size, so that the result is covariant under
+scaling (``m_omega omega ~ rho L^4``, ``m_omega v ~ rho L^3``, ``m_v v ~ rho L^2``) and free of overflow
+for any shape ``hydrosleigh.shapes`` accepts; the unit-size tensor is checked (finite, symmetric positive
+semidefinite to the solver's accuracy, converged) before it is scaled and moved to the body origin.
+A result that fails a check is never returned: :class:`BoundaryIntegralError` says what failed.
 """
 
 from __future__ import annotations
 
 import warnings
+from collections.abc import Callable
 from dataclasses import dataclass
-from functools import lru_cache
 
 import numpy as np
-from scipy.linalg import lu_factor, lu_solve
 
-from ...errors import HydrosleighError
+from ...errors import HydrosleighError, InertiaError
 from ...shapes import PiecewiseBoundary, SmoothBoundary
 from ..transport import transport_planar
+from ._threads import blas_threads
+from .nystrom import Nodes, discretize, kress_log_weights, operators
+from .polygon import PolygonOutline, discretize_polygon
 
-__all__ = ["BoundaryIntegralResult", "boundary_integral_added_inertia", "discretize", "solve_added_inertia"]
+__all__ = ["BoundaryIntegralError", "ConvergenceError", "BoundaryIntegralResult", "MAX_NODES",
+           "boundary_integral_added_inertia", "discretize", "kress_log_weights", "solve_added_inertia"]
 
 _TWO_PI = 2.0 * np.pi
-_CORNER_EXCLUSION = 1e-12  # nodes this close (in the segment parameter u) to a corner drop out
+MAX_NODES = 16384  # a dense N x N system: 2 GiB per matrix at this size
+_RICHARDSON_SAFETY = 3.0
+_BYTES_PER_NODE2 = 8 * 4  # the assembly holds about four real N x N arrays
 
 
-@dataclass(frozen=True)
-class Nodes:
-    """Quadrature nodes on the curve: positions, first and second derivatives in the parameter."""
-
-    z: np.ndarray
-    dz: np.ndarray
-    d2z: np.ndarray
-    parameter: np.ndarray  # the equispaced parameter values t_j (for the logarithmic weights)
-    total: int  # N, the number of equispaced nodes before dropping corner nodes
-    active: np.ndarray  # False at the corners and within 1e-12 (in u) of them: their weight is negligible
+class BoundaryIntegralError(InertiaError):
+    """The boundary-integral solve cannot give a trustworthy tensor (the message says why)."""
 
 
-@lru_cache(maxsize=32)
-def kress_log_weights(total: int) -> np.ndarray:
-    """``R[k]``: weight of node ``j`` for ``int log(4 sin^2((t_i - s)/2)) f(s) ds`` when ``i - j = k``."""
-    n = total // 2
-    k = np.arange(total)
-    m = np.arange(1, n)
-    weights = -(_TWO_PI / n) * (np.cos(np.outer(k, m) * np.pi / n) @ (1.0 / m))
-    weights -= (np.pi / n**2) * np.where(k % 2 == 0, 1.0, -1.0)
-    weights.setflags(write=False)
-    return weights
-
-
-def _grading(sigma: np.ndarray, p: int):
-    """Kress's grading ``w`` on ``[0, 2 pi]`` and its first two derivatives; ``w^(k) = 0`` at the ends for
-    ``k < p``.
-
-    .. math:: w(s) = 2\\pi\\frac{v(s)^p}{v(s)^p + v(2\\pi-s)^p}, \\quad
-        v(s) = \\Big(\\frac1p - \\frac12\\Big)\\Big(\\frac{\\pi-s}{\\pi}\\Big)^3 + \\frac1p\\,\\frac{s-\\pi}{\\pi}
-        + \\frac12
-    """
-    c = 1.0 / p - 0.5
-
-    def v(s):
-        x = (np.pi - s) / np.pi
-        return c * x**3 - x / p + 0.5, (-3.0 * c * x**2 + 1.0 / p) / np.pi, 6.0 * c * x / np.pi**2
-
-    v1, dv1, d2v1 = v(sigma)
-    v2, dv2, d2v2 = v(_TWO_PI - sigma)
-    a, da, d2a = v1**p, p * v1 ** (p - 1) * dv1, p * (p - 1) * v1 ** (p - 2) * dv1**2 + p * v1 ** (p - 1) * d2v1
-    b, db, d2b = v2**p, -p * v2 ** (p - 1) * dv2, p * (p - 1) * v2 ** (p - 2) * dv2**2 + p * v2 ** (p - 1) * d2v2
-    s = a + b
-    num = da * b - a * db
-    w = _TWO_PI * a / s
-    dw = _TWO_PI * num / s**2
-    d2w = _TWO_PI * ((d2a * b - a * d2b) / s**2 - 2.0 * num * (da + db) / s**3)
-    return w, dw, d2w
-
-
-def _segment_node_counts(lengths, total: int, minimum: int = 4) -> np.ndarray:
-    """Nodes per segment, proportional to length, at least ``minimum`` each, summing to ``total``."""
-    lengths = np.asarray(lengths, dtype=np.float64)
-    share = lengths / lengths.sum() * (total - minimum * lengths.size)
-    counts = minimum + np.floor(share).astype(int)
-    leftover = total - counts.sum()
-    counts[np.argsort(share - np.floor(share))[::-1][:leftover]] += 1
-    return counts
-
-
-def discretize(boundary, total: int, grading: int = 8) -> Nodes:
-    """The ``total`` equispaced-parameter nodes on a boundary (graded on each segment of a piecewise one).
-
-    Parameters
-    ----------
-    boundary : SmoothBoundary or PiecewiseBoundary
-        The curve.
-    total : int
-        ``N``, even. A piecewise curve shares the nodes among its segments in proportion to their lengths
-        (at least 4 each); on a segment of parameter width ``W`` the node ``s`` maps to
-        ``u = w(2 pi s / W) / 2 pi`` with Kress's grading ``w`` of order ``grading``.
-    """
-    parameter = _TWO_PI * np.arange(total) / total
-    if isinstance(boundary, SmoothBoundary):
-        z, dz, d2z = boundary.evaluate(parameter)
-        return Nodes(z, dz, d2z, parameter, total, np.ones(total, dtype=bool))
-    counts = _segment_node_counts(boundary.lengths, total)
-    starts = np.concatenate([[0], np.cumsum(counts)])
-    z, dz, d2z = (np.zeros(total, dtype=complex) for _ in range(3))
-    active = np.zeros(total, dtype=bool)
-    for segment, first, last in zip(boundary.segments, starts[:-1], starts[1:], strict=True):
-        width = _TWO_PI * (last - first) / total  # parameter length of the segment
-        sigma = _TWO_PI * np.arange(last - first) / (last - first)
-        w, dw, d2w = _grading(sigma, grading)
-        u = w / _TWO_PI
-        zs, dzs, d2zs = segment(u)
-        active[first:last] = np.minimum(u, 1.0 - u) > _CORNER_EXCLUSION
-        z[first:last] = zs
-        dz[first:last] = dzs * dw / width
-        d2z[first:last] = d2zs * (dw / width) ** 2 + dzs * d2w * _TWO_PI / width**2
-    return Nodes(z, dz, d2z, parameter, total, active)
-
-
-def _operators(nodes: Nodes, active: np.ndarray):
-    """The Nyström matrices ``1/2 I - K`` and ``S`` on the active nodes."""
-    z, dz, d2z = nodes.z[active], nodes.dz[active], nodes.d2z[active]
-    t = nodes.parameter[active]
-    h = _TWO_PI / nodes.total
-    speed = np.abs(dz)
-    diff = z[:, None] - z[None, :]
-    distance2 = np.abs(diff) ** 2
-    np.fill_diagonal(distance2, 1.0)
-    normal = -1j * dz  # outward normal times speed, for a counterclockwise curve
-    double = (diff.real * normal.real[None, :] + diff.imag * normal.imag[None, :]) / (_TWO_PI * distance2)
-    np.fill_diagonal(double, -np.imag(np.conj(dz) * d2z) / (2.0 * _TWO_PI * speed**2))
-    index = np.flatnonzero(active)
-    offsets = (index[:, None] - index[None, :]) % nodes.total
-    log_sine = np.log(4.0 * np.sin(0.5 * (t[:, None] - t[None, :])) ** 2 + np.eye(t.size))
-    l1 = -speed[None, :] / (2.0 * _TWO_PI)
-    l2 = -speed[None, :] * 0.5 * np.log(distance2) / _TWO_PI - l1 * log_sine
-    np.fill_diagonal(l2, -speed * np.log(speed) / _TWO_PI)
-    single = kress_log_weights(nodes.total)[offsets] * l1 + h * l2
-    return 0.5 * np.eye(t.size) - h * double, single
-
-
-def solve_added_inertia(nodes: Nodes, density: float = 1.0, reference: complex = 0.0) -> np.ndarray:
-    """The 3x3 added inertia about ``reference`` (body coordinates, body axes) from one discretisation.
-
-    Solves the Nyström system for the three Neumann data at once (one LU) and evaluates
-
-    .. math:: m_{jk} = -\\rho \\sum_i w_i\\, \\phi_j(t_i)\\, g_k(t_i), \\qquad w_i = \\frac{2\\pi}{N}|z'(t_i)|,
-
-    symmetrised (the asymmetry is at the level of the discretisation error).
-    """
-    active = nodes.active
-    double_layer, single_layer = _operators(nodes, active)
-    z, dz = nodes.z[active] - reference, nodes.dz[active]
-    normal = -1j * dz / np.abs(dz)
-    data = np.column_stack([z.real * normal.imag - z.imag * normal.real, normal.real, normal.imag])
-    potentials = lu_solve(lu_factor(double_layer), -single_layer @ data)
-    weights = (_TWO_PI / nodes.total) * np.abs(dz)
-    matrix = -density * potentials.T @ (weights[:, None] * data)
-    return 0.5 * (matrix + matrix.T)
+class ConvergenceError(BoundaryIntegralError):
+    """The refinement did not reach ``rtol`` within ``max_nodes``."""
 
 
 @dataclass(frozen=True)
@@ -196,21 +70,220 @@ class BoundaryIntegralResult:
     converged: bool
 
 
-def _reference_point(boundary) -> complex:
-    nodes = discretize(boundary, 256)
-    weights = np.abs(nodes.dz)
-    return complex(np.sum(nodes.z * weights) / np.sum(weights))
+def solve_added_inertia(nodes: Nodes, density: float = 1.0, reference: complex = 0.0, *,
+                        blas_threads_limit: int | None = None) -> np.ndarray:
+    """The 3x3 added inertia about ``reference`` (body coordinates, body axes) from one discretisation.
+
+    Solves the Nyström system for the three Neumann data at once (one LU) and evaluates
+
+    .. math:: m_{jk} = -\\rho \\sum_i w_i\\, \\phi_j(t_i)\\, g_k(t_i), \\qquad w_i = \\frac{2\\pi}{N}|z'(t_i)|,
+
+    symmetrised (the asymmetry is at the level of the discretisation error). The dense products and the
+    LU run with ``blas_threads_limit`` BLAS threads (:func:`._threads.blas_threads`; default 1).
+    """
+    active = nodes.active
+    double_layer, single_layer = operators(nodes)
+    z, dz = nodes.z[active] - reference, nodes.dz[active]
+    normal = -1j * dz / np.abs(dz)
+    moment = np.imag(np.conj(z) * normal)
+    if nodes.cells is not None:
+        _cell_means(nodes, reference, normal, moment)
+    data = np.column_stack([moment, normal.real, normal.imag])
+    with blas_threads(blas_threads_limit):
+        potentials = np.linalg.solve(double_layer, -(single_layer @ data))
+    weights = (_TWO_PI / nodes.total) * np.abs(dz)
+    matrix = -density * potentials.T @ (weights[:, None] * data)
+    return 0.5 * (matrix + matrix.T)
+
+
+def _cell_means(nodes: Nodes, reference: complex, normal: np.ndarray, moment: np.ndarray) -> None:
+    """Neumann data of the cells with pieces (a polyline's kinks): the means over the cell of the normal and
+    of the rotation datum ``(y - y0) x n``, exact for straight pieces, in place of the node's values (the
+    normal jumps inside such a cell; its value at the node alone is a first-order error)."""
+    node, start, end, _, _ = nodes.cells
+    column = np.cumsum(nodes.active) - 1
+    keep = nodes.active[node]
+    node, start, end = column[node[keep]], start[keep], end[keep]
+    if node.size == 0:
+        return
+    scaled_normal = -1j * (end - start)  # unit normal times piece length
+    middle = 0.5 * (start + end) - reference
+    length = np.bincount(node, np.abs(end - start), normal.size)
+    cells = np.unique(node)
+    normal[cells] = (np.bincount(node, scaled_normal.real, normal.size)
+                     + 1j * np.bincount(node, scaled_normal.imag, normal.size))[cells] / length[cells]
+    moment[cells] = np.bincount(node, np.imag(np.conj(middle) * scaled_normal), normal.size)[cells] / length[cells]
+
+
+@dataclass(frozen=True)
+class _Curve:
+    """A boundary prepared for refinement: unit-size nodes for any count, and how to judge them."""
+
+    nodes: Callable[[int], Nodes]
+    minimum: int
+    start: int
+    rtol: float
+    origin: complex
+    scale: float
+    cautious: bool  # ungraded kinks: guard the estimate against two solves agreeing by accident
+    what: str
+
+
+def _even_at_least(count: int) -> int:
+    return count + count % 2
+
+
+def _normalised(nodes: Nodes, origin: complex, scale: float) -> Nodes:
+    return Nodes((nodes.z - origin) / scale, nodes.dz / scale, nodes.d2z / scale, nodes.parameter,
+                 nodes.total, nodes.active)
+
+
+def _centroid_and_size(z: np.ndarray, speed: np.ndarray) -> tuple[complex, float]:
+    origin = complex(np.sum(z * speed) / np.sum(speed))
+    return origin, float(np.max(np.abs(z - origin)))
+
+
+def _prepare(boundary, grading: int) -> _Curve:
+    if isinstance(boundary, PolygonOutline):
+        vertices = boundary.vertices
+        lengths = np.abs(boundary.edges)
+        origin, scale = _centroid_and_size(0.5 * (vertices + np.roll(vertices, -1)), lengths)
+        unit = boundary.scaled(origin, scale)
+        minimum = boundary.minimum_nodes()
+        corners = boundary.corners.size
+        what = f"a polygon with {vertices.size} vertices ({corners} graded corners)"
+        return _Curve(lambda n: discretize_polygon(unit, n, grading), minimum, max(64, 2 * minimum), 1e-6,
+                      origin, scale, corners < vertices.size, what)
+    if isinstance(boundary, SmoothBoundary):
+        rtol = 1e-12 if boundary.smoothness == "analytic" else 1e-7
+        minimum, start, what = 16, 32, "a smooth curve"
+    elif isinstance(boundary, PiecewiseBoundary):
+        rtol, minimum = 1e-6, _even_at_least(max(16, 4 * len(boundary.segments)))
+        start, what = max(64, 2 * minimum), f"a curve of {len(boundary.segments)} segments"
+    else:
+        raise HydrosleighError(f"boundary must be a SmoothBoundary or PiecewiseBoundary, got "
+                               f"{type(boundary).__name__}")
+    sample = discretize(boundary, max(256, minimum), grading)
+    origin, scale = _centroid_and_size(sample.z, np.abs(sample.dz))
+    return _Curve(lambda n: _normalised(discretize(boundary, n, grading), origin, scale), minimum, start, rtol,
+                  origin, scale, False, what)
+
+
+def _count(value, name: str, lowest: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, int | np.integer):
+        raise HydrosleighError(f"{name} must be an integer, got {type(value).__name__}")
+    value = int(value)
+    if value < lowest:
+        raise HydrosleighError(f"{name} must be at least {lowest}, got {value}")
+    if value > MAX_NODES:
+        gib = _BYTES_PER_NODE2 * float(value) ** 2 / 2**30
+        raise HydrosleighError(f"{name} must be at most {MAX_NODES} (the dense solve would need about "
+                               f"{gib:.3g} GiB), got {value}")
+    return value
+
+
+def _tolerance(rtol) -> float:
+    if isinstance(rtol, bool) or not isinstance(rtol, int | float | np.integer | np.floating):
+        raise HydrosleighError(f"rtol must be a real number, got {type(rtol).__name__}")
+    rtol = float(rtol)
+    if not 0.0 < rtol < 1.0:
+        raise HydrosleighError(f"rtol must be in (0, 1), got {rtol}")
+    return rtol
+
+
+def _relative_change(coarse: np.ndarray, fine: np.ndarray) -> float:
+    return float(np.max(np.abs(fine - coarse)) / np.max(np.abs(fine)))
+
+
+def _refine(curve: _Curve, nodes: int | None, rtol: float, max_nodes: int, threads):
+    """Solve at doubling node counts until the estimate meets ``rtol``; the unit-size tensors and counts."""
+
+    def solve(total):
+        return solve_added_inertia(curve.nodes(total), blas_threads_limit=threads)
+
+    if nodes is not None:
+        if nodes % 2 or nodes < 2 * curve.minimum:
+            raise HydrosleighError(f"nodes must be an even number >= {2 * curve.minimum} for {curve.what}, "
+                                   f"got {nodes}")
+        return [solve(nodes // 2), solve(nodes)], nodes
+    if curve.start > max_nodes:
+        raise BoundaryIntegralError(f"max_nodes={max_nodes} is too small for {curve.what}: its corners need "
+                                    f"at least {curve.start} nodes (raise max_nodes up to {MAX_NODES}, or "
+                                    f"give fewer sharp corners)")
+    total = curve.start
+    history = [solve(total // 2), solve(total)]
+    while (_estimate(history, curve.cautious)[1] > rtol or (curve.cautious and len(history) < 3)) and (
+            2 * total <= max_nodes):
+        total *= 2
+        history.append(solve(total))
+    return history, total
+
+
+def _estimate(history: list, cautious: bool) -> tuple[np.ndarray, float]:
+    """The best tensor of a refinement and its estimated relative error.
+
+    Graded and smooth curves: the last solve, and the relative change of the last doubling (the coarser
+    solve's error). Polygons with near-flat vertices (second order, :mod:`.polygon`): when the last two
+    changes shrink by a factor between 2 and 8 (second order, as measured), the Richardson extrapolation
+    ``R_N = (4 m_N - m_{N/2}) / 3`` with three times the larger of the last change of ``R`` and a quarter of the
+    change before (the extrapolations converge at second order too; where a cell holds about one vertex
+    they can agree by accident, which the earlier change exposes); otherwise the last solve and the larger
+    of the last change and half the one before.
+    """
+    last = _relative_change(history[-2], history[-1])
+    if not cautious or len(history) < 3:
+        return history[-1], last
+    before = _relative_change(history[-3], history[-2])
+    if not (before > 0.0 and 0.125 <= last / before <= 0.5):
+        return history[-1], max(last, 0.5 * before)
+    tail = history[-4:]
+    extrapolated = [(4.0 * fine - coarse) / 3.0 for coarse, fine in zip(tail[:-1], tail[1:], strict=True)]
+    changes = [_relative_change(a, b) for a, b in zip(extrapolated[:-1], extrapolated[1:], strict=True)]
+    earlier = 0.25 * changes[-2] if len(changes) > 1 else 0.0
+    return extrapolated[-1], _RICHARDSON_SAFETY * max(changes[-1], earlier)
+
+
+def _checked(unit: np.ndarray, error: float, curve: _Curve) -> np.ndarray:
+    """The unit-size tensor, or :class:`BoundaryIntegralError` if it is not finite and PSD to accuracy."""
+    if not np.all(np.isfinite(unit)):
+        raise BoundaryIntegralError(f"the boundary-integral solve of {curve.what} gave a non-finite tensor "
+                                    f"(a degenerate or self-touching outline?)")
+    eigenvalues = np.linalg.eigvalsh(unit)
+    tolerance = max(10.0 * error, 1e-13) * eigenvalues[-1]
+    if eigenvalues[-1] <= 0.0 or eigenvalues[0] < -tolerance:
+        raise BoundaryIntegralError(f"the boundary-integral solve of {curve.what} gave a tensor that is not "
+                                    f"positive semidefinite (eigenvalues {eigenvalues.tolist()}): the "
+                                    f"discretisation does not resolve the outline")
+    return unit
+
+
+def _to_body_origin(unit: np.ndarray, curve: _Curve, density: float) -> np.ndarray:
+    """Scale the unit-size tensor (``L^4, L^3, L^2``) and move it from the centroid to the origin."""
+    factors = np.array([curve.scale**2, curve.scale, curve.scale])
+    with np.errstate(over="ignore", under="ignore"):
+        scaled = density * unit * np.outer(factors, factors)
+        matrix = transport_planar(scaled, (curve.origin.real, curve.origin.imag))
+    finest = np.finfo(float).tiny / np.finfo(float).eps  # entries 1e-16 of the largest stay normal
+    if density > 0.0 and curve.scale**4 * np.max(np.abs(unit)) < finest:
+        raise BoundaryIntegralError(f"{curve.what} of size {curve.scale:.3g} is too small: its added inertia "
+                                    f"(rho L^4 for rotation) underflows float64")
+    if not np.all(np.isfinite(matrix)):
+        raise BoundaryIntegralError(f"{curve.what} of size {curve.scale:.3g} at "
+                                    f"{abs(curve.origin):.3g} from the origin is too large: its added "
+                                    f"inertia overflows float64")
+    return 0.5 * (matrix + matrix.T)
 
 
 def boundary_integral_added_inertia(boundary, density: float = 1.0, *, nodes: int | None = None,
-                                    rtol: float | None = None, max_nodes: int = 2048,
-                                    grading: int = 8) -> BoundaryIntegralResult:
+                                    rtol: float | None = None, max_nodes: int = 2048, grading: int = 8,
+                                    on_unconverged: str = "warn",
+                                    blas_threads: int | None = None) -> BoundaryIntegralResult:
     """Added inertia of a closed curve about the body origin, in body axes, refined to ``rtol``.
 
     Parameters
     ----------
-    boundary : SmoothBoundary or PiecewiseBoundary
-        From a planar shape's ``boundary()``.
+    boundary : SmoothBoundary, PiecewiseBoundary or PolygonOutline
+        From a planar shape's ``boundary()``, or :func:`.polygon.polygon_outline` of a polygon's vertices.
     density : float
         Fluid density per unit area.
     nodes : int, optional
@@ -218,51 +291,44 @@ def boundary_integral_added_inertia(boundary, density: float = 1.0, *, nodes: in
     rtol : float, optional
         Target relative change (in the largest entry) between successive doublings of the node count:
         By default ``1e-12`` for analytic curves, ``1e-7`` for finitely smooth ones (the splines of
-        ``Points``) and ``1e-6`` for piecewise curves (corners, curvature jumps). The estimate is the
-        coarser solve's error; the returned finer solve is better (spectrally so for smooth curves; by
-        about ``2^-8`` for the square, ``10^-1`` for a NACA foil at 2048 nodes).
+        ``Points``) and ``1e-6`` for piecewise curves and polygons. The estimate is the coarser solve's
+        error; the returned finer solve is better (spectrally so for smooth curves; by about ``2^-8`` for
+        the square, ``10^-1`` for a NACA foil at 2048 nodes). For a polygon with ungraded near-flat
+        vertices (algebraic convergence) the estimate is at least half the change of the doubling before.
     max_nodes : int
-        Stop doubling here (a :class:`RuntimeWarning` says so if ``rtol`` is not met).
+        Stop doubling here (at most ``MAX_NODES``).
     grading : int
-        Order ``p`` of Kress's grading at corners.
+        Order ``p`` (2 to 16) of Kress's grading at corners.
+    on_unconverged : {"warn", "raise"}
+        What happens when ``rtol`` is not met by ``max_nodes``: a :class:`RuntimeWarning` and a result
+        with ``converged=False``, or :class:`ConvergenceError`. A non-finite tensor or one that is not
+        positive semidefinite to the estimated accuracy always raises :class:`BoundaryIntegralError`.
+    blas_threads : int, optional
+        BLAS threads for the dense solve (:mod:`._threads`; default ``HYDROSLEIGH_BLAS_THREADS`` or 1).
 
-    The tensor is computed about the arc-length centroid of the curve (well conditioned) and moved to the
-    origin with :func:`hydrosleigh.inertia.transport.transport_planar`.
+    The tensor is computed for the curve moved to its arc-length centroid and scaled to unit size, then
+    scaled back and moved to the origin with :func:`hydrosleigh.inertia.transport.transport_planar`.
     """
-    if not isinstance(boundary, SmoothBoundary | PiecewiseBoundary):
-        raise HydrosleighError(f"boundary must be a SmoothBoundary or PiecewiseBoundary, got "
-                               f"{type(boundary).__name__}")
-    smooth = isinstance(boundary, SmoothBoundary)
-    rtol = _default_rtol(boundary) if rtol is None else rtol
-    reference = _reference_point(boundary)
-
-    def solve(total):
-        return solve_added_inertia(discretize(boundary, total, grading), density, reference)
-
-    if nodes is not None:
-        if nodes < 16 or nodes % 2:
-            raise HydrosleighError(f"nodes must be an even number >= 16, got {nodes}")
-        coarse, fine, total = solve(nodes // 2), solve(nodes), nodes
+    if isinstance(grading, bool) or not isinstance(grading, int | np.integer) or not 2 <= grading <= 16:
+        raise HydrosleighError(f"grading must be an integer from 2 to 16, got {grading!r}")
+    curve = _prepare(boundary, int(grading))
+    if on_unconverged not in ("warn", "raise"):
+        raise HydrosleighError(f"on_unconverged must be 'warn' or 'raise', got {on_unconverged!r}")
+    nodes = None if nodes is None else _count(nodes, "nodes", 16)
+    max_nodes = _count(max_nodes, "max_nodes", 16)
+    rtol = curve.rtol if rtol is None else _tolerance(rtol)
+    history, total = _refine(curve, nodes, rtol, max_nodes, blas_threads)
+    if nodes is None:
+        best, error = _estimate(history, curve.cautious)
     else:
-        total = 32 if smooth else 64
-        coarse, fine = solve(total // 2), solve(total)
-        while _relative_change(coarse, fine) > rtol and 2 * total <= max_nodes:
-            total *= 2
-            coarse, fine = fine, solve(total)
-    error = _relative_change(coarse, fine)
+        best, error = history[-1], _relative_change(*history[-2:])
+    unit = _checked(best, error, curve)
     converged = error <= rtol
     if nodes is None and not converged:
-        warnings.warn(f"boundary-integral added inertia reached max_nodes={max_nodes} with an estimated "
-                      f"relative error {error:.2g} > rtol={rtol:.2g}", RuntimeWarning, stacklevel=2)
-    matrix = transport_planar(fine, (reference.real, reference.imag))
-    return BoundaryIntegralResult(0.5 * (matrix + matrix.T), total, error, converged)
-
-
-def _default_rtol(boundary) -> float:
-    if isinstance(boundary, PiecewiseBoundary):
-        return 1e-6
-    return 1e-12 if boundary.smoothness == "analytic" else 1e-7
-
-
-def _relative_change(coarse: np.ndarray, fine: np.ndarray) -> float:
-    return float(np.max(np.abs(fine - coarse)) / np.max(np.abs(fine)))
+        message = (f"boundary-integral added inertia of {curve.what} reached max_nodes={max_nodes} with an "
+                   f"estimated relative error {error:.2g} > rtol={rtol:.2g}")
+        if on_unconverged == "raise":
+            raise ConvergenceError(message + " (raise max_nodes or rtol)")
+        warnings.warn(message, RuntimeWarning, stacklevel=2)
+    density = float(density)
+    return BoundaryIntegralResult(_to_body_origin(unit, curve, density), total, error, converged)
