@@ -37,6 +37,7 @@ __version__ = "0.1.0"
 _LAZY_NAMES = {
     "added_inertia": "hydrosleigh.inertia.added",
     "FrictionSleigh": "hydrosleigh.models.friction",
+    "VakonomicSleigh": "hydrosleigh.models.vakonomic",
 }
 
 __all__ = [
@@ -48,6 +49,7 @@ __all__ = [
     "PlanarInertia",
     "PlanarSleigh",
     "FrictionSleigh",
+    "VakonomicSleigh",
     "Trajectory",
     "PlanarTrajectory",
     "SpatialTrajectory",

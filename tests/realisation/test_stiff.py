@@ -45,4 +45,4 @@ def test_stiff_integrator_refuses_what_it_cannot_do(rng):
     stiff = EPSSystem("se2", np.eye(3), forces=[LinearDamping([0.0, 0.0, 1e6])])
     with pytest.raises(HydrosleighError, match="max_steps"):
         integrate_stiff(stiff, np.array([0.1, 1.0, 0.0]), np.array([0.0, 100.0]), orientation0=0.0,
-                        position0=np.zeros(2), method="RK45", max_steps=2000)
+                        position0=np.zeros(2), method="RK45", max_steps=300)

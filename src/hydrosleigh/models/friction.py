@@ -18,6 +18,7 @@ References
 from __future__ import annotations
 
 import functools
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -29,7 +30,6 @@ from ..eps import EPSSystem
 from ..errors import HydrosleighError
 from ..forces import LinearDamping
 from ..kernels import realisation as rk
-from ..lie import se2
 from ..sleigh import PlanarInertia
 from ._stiff import METHODS, integrate_stiff
 
@@ -207,7 +207,8 @@ class FrictionSleigh:
 
         def rhs(_t, y):
             dk, dp1, omega, v1, v2 = rk.slow_momentum_rhs(J, L1, L2, M, N, Z, chi, y[0], y[1])
-            return np.concatenate([[dk, dp1], se2.reconstruction_rhs(y[2:5], np.array([omega, v1, v2]))])
+            c, s = math.cos(y[2]), math.sin(y[2])
+            return [dk, dp1, omega, v1 * c - v2 * s, v1 * s + v2 * c]  # eq. (8) of [1]
 
         y0 = np.array([k0, p10, *config0])
         if t[-1] > 0.0:
