@@ -160,3 +160,38 @@ def test_bladed_body_with_circulation_and_no_vortices_is_the_circulation_sleigh(
     np.testing.assert_allclose(run.omega, engine.omega, atol=1e-9)
     np.testing.assert_allclose(x, engine.x, atol=1e-9)
     np.testing.assert_allclose(y, engine.y, atol=1e-9)
+
+
+# -- scattering -----------------------------------------------------------------------------------------
+from hydrosleigh.models.vortex_scattering import scatter, weak_vortex_turn  # noqa: E402
+
+SCATTERER = BladedCylinderWithVortices(radius=1.0, mass=2.0, inertia=0.8, contact_point=(-0.9, 0.0))
+
+
+def test_weak_vortex_turn_matches_the_first_order_theory():
+    """Direct simulation against the transverse-impulse formula with a passive tracer (weak_vortex_turn):
+    the relative mismatch is first order in Gamma (it halves with Gamma: fitted order 1 +- 0.1) and below
+    3e-3 at Gamma = 0.005."""
+    distance = 20.0
+    mismatch = []
+    for gamma in (0.01, 0.005):
+        data = scatter(SCATTERER, 1.0, [((distance, 2.5), gamma)])
+        first_order = weak_vortex_turn(SCATTERER, 1.0, (distance, 2.5), gamma, 2 * distance)
+        mismatch.append(abs(data.delta_phi / first_order - 1.0))
+        assert data.energy_drift < 1e-10
+    assert np.log2(mismatch[0] / mismatch[1]) == pytest.approx(1.0, abs=0.1)
+    assert mismatch[1] < 3e-3
+
+
+def test_scattering_mirror_symmetry_and_settling():
+    """The body is symmetric about its blade (p2 = 0): the mirror image (b, Gamma) -> (-b, -Gamma) turns it
+    the other way by the same angle (1e-12), and the vortex's displacement is mirrored."""
+    right = scatter(SCATTERER, 1.0, [((20.0, 2.5), 0.1)])
+    left = scatter(SCATTERER, 1.0, [((20.0, -2.5), -0.1)])
+    assert left.delta_phi == pytest.approx(-right.delta_phi, rel=1e-10)
+    np.testing.assert_allclose(left.vortex_displacements, right.vortex_displacements * [1.0, -1.0], rtol=1e-8)
+    assert right.window_error <= 1e-2 * abs(right.delta_phi)
+    with pytest.raises(ValueError, match="ahead"):
+        scatter(SCATTERER, 1.0, [((-5.0, 2.5), 0.1)])
+    with pytest.raises(ValueError, match="stable direction"):
+        scatter(SCATTERER, -1.0, [((20.0, 2.5), 0.1)])
