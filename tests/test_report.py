@@ -28,7 +28,7 @@ def test_key_numbers_formulas_and_discrepancies(page):
     for value in (asymptotics.radius, asymptotics.center_distance, asymptotics.D, asymptotics.E, asymptotics.c1):
         assert fmt(value) in page
     assert f'id="value-radius">{fmt(asymptotics.radius)}<' in page
-    assert "E:distance_sqd" in page and "eq. (rad)" in page and "eq. (pars)" in page
+    assert "eq. (25)" in page and "eq. (18)" in page and "eq. (21)" in page and "E:" not in page
     assert "/8" in page and "−sE/D" in page  # the two documented discrepancies
 
 

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import __version__
+from ._citation import REFERENCE
 from ._format import fmt
 from .errors import HydrosleighError
 from .io.atomic import atomic_write_text
@@ -27,44 +28,44 @@ TITLE = "hydrosleigh report"
 
 # (field of Asymptotics, label, formula, where it comes from)
 FORMULAS = (
-    ("D", "D", "D = M J − L<sub>2</sub><sup>2</sup> > 0", "after eq. (E:Working_Hydro_Sleigh_Equations), §3"),
+    ("D", "D", "D = M J − L<sub>2</sub><sup>2</sup> > 0", "after eq. (16), §3"),
     ("E", "E", "E = J Z<sup>2</sup> + 2 L<sub>1</sub> L<sub>2</sub> Z + M L<sub>1</sub><sup>2</sup>",
-     "eq. (E:def_E), Proposition 3.2"),
-    ("alpha", "α", "α = −D Z / E", "eq. (pars), §4"),
-    ("beta", "β", "β = D L<sub>1</sub> / E", "eq. (pars)"),
-    ("c1", "c<sub>1</sub>", "c<sub>1</sub> = √D (Z L<sub>2</sub> + M L<sub>1</sub>) / E", "eq. (pars)"),
-    ("c2", "c<sub>2</sub>", "c<sub>2</sub> = √D (L<sub>1</sub> L<sub>2</sub> + Z J) / E", "eq. (pars)"),
+     "eq. (19), Proposition 3.2"),
+    ("alpha", "α", "α = −D Z / E", "eq. (21), §4"),
+    ("beta", "β", "β = D L<sub>1</sub> / E", "eq. (21)"),
+    ("c1", "c<sub>1</sub>", "c<sub>1</sub> = √D (Z L<sub>2</sub> + M L<sub>1</sub>) / E", "eq. (21)"),
+    ("c2", "c<sub>2</sub>", "c<sub>2</sub> = √D (L<sub>1</sub> L<sub>2</sub> + Z J) / E", "eq. (21)"),
     ("stability_rate", "E / D",
      "nonzero eigenvalue at the equilibrium s(−Z, L<sub>1</sub>) is −s E / D: s > 0 stable, s < 0 unstable",
-     "Proposition 3.2 (P:Stability), corrected: the paper states −s E"),
-    ("radius", "r", "r = |L<sub>1</sub> / Z|", "eq. (rad), §3"),
+     "Proposition 3.2, corrected: the paper states −s E"),
+    ("radius", "r", "r = |L<sub>1</sub> / Z|", "eq. (18), §3"),
     ("center_point", "C (body)", "C = (0, β/α) = (0, −L<sub>1</sub>/Z), the centre of both limit circles",
-     "Proposition before Theorem 4.2"),
+     "Proposition 4.1"),
     ("center_distance", "d",
      "d<sup>2</sup> = (2πD / Z<sup>2</sup>) · α / (c<sub>1</sub><sup>2</sup> + α<sup>2</sup>) · "
-     "(cosh απ − cos c<sub>1</sub>π) / sinh απ", "Theorem 4.2, eq. (E:distance_sqd)"),
+     "(cosh απ − cos c<sub>1</sub>π) / sinh απ", "Theorem 4.2, eq. (25)"),
     ("turning_angle", "Δφ", "Δφ = σ c<sub>1</sub> π (Z = 0: angle between the limit straight lines)",
-     "eq. (lim_phi1), end of §4"),
+     "eq. (23), end of §4"),
     ("loops", "loops", "⌊|Δφ| / 2π⌋", "end of §4"),
-    ("limit_rotation", "rotation, t → +∞", "sense of lim ω = Aα = −A D Z / E", "eqs. (sol), (pars)"),
-    ("past_rotation", "rotation, t → −∞", "sense of −Aα", "eqs. (sol), (pars)"),
-    ("has_invariant_measure", "invariant measure", "exists iff L<sub>1</sub> = Z = 0", "eq. (E:inv-measure-cond), §3"),
+    ("limit_rotation", "rotation, t → +∞", "sense of lim ω = Aα = −A D Z / E", "eqs. (20), (21)"),
+    ("past_rotation", "rotation, t → −∞", "sense of −Aα", "eqs. (20), (21)"),
+    ("has_invariant_measure", "invariant measure", "exists iff L<sub>1</sub> = Z = 0", "eq. (13), §3"),
     ("energy", "H", "H = ½ (J ω<sup>2</sup> + M v<sub>1</sub><sup>2</sup> − 2 L<sub>2</sub> ω v<sub>1</sub>)", "§3"),
-    ("A", "A", "H = D<sup>2</sup> A<sup>2</sup> / (2E), A ≥ 0", "after eq. (pars)"),
-    ("sigma", "σ", "branch ±1: sign of L<sub>1</sub>ω + Z v<sub>1</sub>", "eq. (sol)"),
+    ("A", "A", "H = D<sup>2</sup> A<sup>2</sup> / (2E), A ≥ 0", "after eq. (21)"),
+    ("sigma", "σ", "branch ±1: sign of L<sub>1</sub>ω + Z v<sub>1</sub>", "eq. (20)"),
     ("time_shift", "t<sub>0</sub>", "the centre of the transition, T = A (t − t<sub>0</sub>)",
-     "eq. (sol), time origin"),
+     "eq. (20), time origin"),
     ("limit_centers", "centres (plane)", "limit positions of C for t → −∞ and t → +∞",
-     "Proposition before Theorem 4.2 (computed by quadrature)"),
+     "Proposition 4.1 (computed by quadrature)"),
 )
 
 DISCREPANCIES = (
     "Added inertia of the ellipse: the rotational entry is ρπ(A<sup>2</sup> − B<sup>2</sup>)<sup>2</sup>/8, "
-    "not /4 as in eq. (E:Added_Inertia_Ellipse_Rot_Axes) of the paper (Lamb §72; confirmed by a "
+    "not /4 as in eq. (15) of the paper (Lamb §72; confirmed by a "
     "boundary-element solution and the flat-plate limit ρπA<sup>4</sup>/8). hydrosleigh uses /8.",
     "Stability of the equilibria: the nonzero eigenvalue of the linearisation at s(−Z, L<sub>1</sub>) is "
     "−sE/D, not −sE as stated in Proposition 3.2 (the paper's matrix drops the factor 1/D of eq. "
-    "(E:Working_Hydro_Sleigh_Equations)). The conclusion (s > 0 stable) is unchanged.",
+    "(16)). The conclusion (s > 0 stable) is unchanged.",
 )
 
 _STYLE = """
@@ -155,13 +156,14 @@ def _asymptotics_section(asymptotics) -> str:
         rows.append([f"<td>{label}</td>", f'<td class="num" id="value-{name}">{html.escape(fmt(value))}</td>',
                      f"<td>{formula}</td>", f"<td>{where}</td>"])
     notes = "".join(f"<li>{text}</li>" for text in DISCREPANCIES)
-    return ("<h2>Asymptotic data</h2>" + _table(["quantity", "value", "formula", "reference paper"], rows)
-            + f'<div class="note"><p>Documented discrepancies with the reference paper:</p><ul>{notes}</ul></div>')
+    return ("<h2>Asymptotic data</h2>" + _table(["quantity", "value", "formula", "in [1]"], rows)
+            + f"<p>Sections, equations and propositions as numbered in {html.escape(REFERENCE)}</p>"
+            + f'<div class="note"><p>Documented discrepancies with [1]:</p><ul>{notes}</ul></div>')
 
 
 def _verification_section(verification: Verification, times) -> str:
     rows = [[f"<td>{label}</td>", f'<td class="num">{value:.3e}</td>'] for label, value in verification.rows()]
-    return ("<h2>Verification</h2><p>Explicit solution (eqs. sol, pars, phi's; positions by Gauss–Legendre "
+    return ("<h2>Verification</h2><p>Explicit solution (eqs. (20)–(22) of [1]; positions by Gauss–Legendre "
             "quadrature) against the numerical integration of the Euler–Poincaré–Suslov equations with "
             f"reconstruction (SciPy DOP853, rtol 1e-10, atol 1e-12), {len(times)} samples, t in "
             f"[{fmt(times[0])}, {fmt(times[-1])}].</p>" + _table(["residual", "value"], rows))

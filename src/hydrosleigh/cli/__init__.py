@@ -1,8 +1,9 @@
-"""The ``hydrosleigh`` command: argument parsing and printing only, no mathematics.
+"""The ``hydrosleigh`` command line.
 
-Each subcommand lives in its own module of this package with a function ``register(subparsers)`` that
-adds its parser and sets ``handler`` to a function ``handler(args) -> int``.
-Exit codes: 0 success, 2 bad input (one line on stderr naming the file and the field), 1 internal error.
+This package parses arguments and prints results; the mathematics lives in the library. Each subcommand
+lives in its own module of this package with a function ``register(subparsers)`` that adds its parser and
+sets ``handler`` to a function ``handler(args) -> int``. Exit codes: 0 success, 2 bad input (one line on
+stderr naming the file and the field), 1 internal error, 130 interrupted.
 """
 
 from __future__ import annotations
@@ -15,6 +16,11 @@ import sys
 from ..errors import HydrosleighError, OptionalDependencyError
 
 __all__ = ["COMMANDS", "build_parser", "main", "run"]
+
+DESCRIPTION = ("Rigid bodies in an ideal fluid under nonholonomic constraints: the hydrodynamic Chaplygin "
+               "sleigh of Fedorov and Garcia-Naranjo, the Euler-Poincare-Suslov equations on se(2)* and se(3)*, "
+               "and added-inertia tensors of arbitrary shapes. Exit codes: 0 success, 2 bad input (one line "
+               "on stderr naming the file and the field), 1 internal error, 130 interrupted.")
 
 # Subcommand modules, in the order of `hydrosleigh --help`.
 COMMANDS = ("simulate", "asymptotics", "figures", "animate", "report", "added-inertia", "sweep")
@@ -29,7 +35,7 @@ class _Parser(argparse.ArgumentParser):
 def build_parser() -> argparse.ArgumentParser:
     from .. import __version__
 
-    parser = _Parser(prog="hydrosleigh", description=__doc__.splitlines()[0])
+    parser = _Parser(prog="hydrosleigh", description=DESCRIPTION)
     parser.add_argument("--version", action="version", version=f"hydrosleigh {__version__}")
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     subparsers.required = True

@@ -1,4 +1,4 @@
-"""Helpers shared by the subcommands: loading scenarios and formatting numbers."""
+"""Helpers shared by the subcommands: loading scenarios of the kinds a command takes, JSON output."""
 
 from __future__ import annotations
 
@@ -8,6 +8,16 @@ import math
 import numpy as np
 
 from .._format import fmt  # noqa: F401 - the subcommands format numbers through _common
+from ..io import load_scenario
+from ..io.schema import SCENARIO_KINDS, SLEIGH_KINDS  # noqa: F401 - the kinds commands take
+
+
+def load(path, command: str, kinds):
+    """The scenario at ``path`` (the built-in example for ``None``), refused with exit 2 unless it is of one
+    of the scenario ``kinds`` the command takes."""
+    scenario = load_scenario(path)
+    scenario.require(command, kinds)
+    return scenario
 
 
 def jsonable(value):

@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..errors import HydrosleighError
-from ..io import load_scenario
+from ._common import SLEIGH_KINDS, load
 
 __all__ = ["register", "run"]
 
@@ -30,7 +30,7 @@ def run(args) -> int:
     for name in ("fps", "dpi"):
         if not getattr(args, name) > 0:
             raise HydrosleighError(f"--{name} must be positive, got {getattr(args, name)}")
-    scenario = load_scenario(args.scenario)
+    scenario = load(args.scenario, "animate", SLEIGH_KINDS)
     trajectory = scenario.trajectory()
     output = Path(args.output)
     if output.is_dir():

@@ -2,16 +2,15 @@
 
 from __future__ import annotations
 
-from ..errors import HydrosleighError
-from ..io import SystemScenario, load_scenario
-from ._common import dumps, fmt
+from .._citation import REFERENCE
+from ._common import SLEIGH_KINDS, dumps, fmt, load
 
 __all__ = ["register", "run"]
 
 _FORMULAS = {
-    "radius": "|L1/Z| (eq. rad)",
-    "center_distance": "Theorem 4.2 (eq. E:distance_sqd)",
-    "turning_angle": "sigma c1 pi (Z = 0, eq. lim_phi1)",
+    "radius": "|L1/Z| (eq. (18) of [1])",
+    "center_distance": "Theorem 4.2, eq. (25) of [1]",
+    "turning_angle": "sigma c1 pi (Z = 0, eq. (23) of [1])",
 }
 
 
@@ -24,15 +23,17 @@ def register(subparsers) -> None:
 
 
 def run(args) -> int:
-    scenario = load_scenario(args.scenario)
-    if isinstance(scenario, SystemScenario):
-        raise HydrosleighError(f"{scenario.source}: asymptotics needs a planar sleigh scenario, not [system]")
+    scenario = load(args.scenario, "asymptotics", SLEIGH_KINDS)
     data = scenario.asymptotics().as_dict()
     if args.json:
         print(dumps(data), end="")
         return 0
     print(f"hydrosleigh asymptotics: {scenario.source}")
+    cited = False
     for key, value in data.items():
         note = f"   [{_FORMULAS[key]}]" if key in _FORMULAS and value is not None else ""
+        cited = cited or bool(note)
         print(f"  {key:22s} {fmt(value, 10)}{note}")
+    if cited:
+        print(f"  {REFERENCE}")
     return 0

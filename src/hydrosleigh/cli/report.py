@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..errors import HydrosleighError
-from ..io import load_scenario
+from ._common import SLEIGH_KINDS, load
 
 __all__ = ["register", "run"]
 
@@ -25,7 +25,7 @@ def register(subparsers) -> None:
 def run(args) -> int:
     from ..report import write_report
 
-    scenario = load_scenario(args.scenario)
+    scenario = load(args.scenario, "report", SLEIGH_KINDS)
     output = Path(args.output)
     if output.is_dir():
         raise HydrosleighError(f"-o {output}: is a directory, expected a file")

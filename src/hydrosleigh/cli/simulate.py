@@ -4,11 +4,11 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from .._citation import REFERENCE
 from ..errors import HydrosleighError
-from ..io import SystemScenario, load_scenario
 from ..io.atomic import atomic_write_text
 from ..io.tables import system_csv, trajectory_csv
-from ._common import dumps, fmt
+from ._common import SCENARIO_KINDS, dumps, fmt, load
 
 __all__ = ["register", "run"]
 
@@ -58,7 +58,8 @@ def describe(scenario, trajectory, asymptotics) -> str:
         lines += [
             f"  t -> -inf: {a.past_rotation} circle, radius {fmt(a.radius)}, centre {fmt(past)}",
             f"  t -> +inf: {a.limit_rotation} circle, radius {fmt(a.radius)}, centre {fmt(future)}",
-            f"  distance between the centres {fmt(a.center_distance)} (Theorem 4.2)",
+            f"  distance between the centres {fmt(a.center_distance)} (Theorem 4.2 of [1])",
+            f"  {REFERENCE}",
         ]
     elif a.Z == 0.0 and a.L1 != 0.0 and a.regime == "transition":
         lines.append(f"  limit motions are straight lines; turning angle {fmt(a.turning_angle)} rad, "
@@ -69,8 +70,8 @@ def describe(scenario, trajectory, asymptotics) -> str:
 
 
 def run(args) -> int:
-    scenario = load_scenario(args.scenario)
-    if isinstance(scenario, SystemScenario):
+    scenario = load(args.scenario, "simulate", SCENARIO_KINDS)
+    if scenario.kind == "system":
         return run_system(scenario, args)
     trajectory = scenario.trajectory(method=args.method or "exact")
     asymptotics = scenario.asymptotics()

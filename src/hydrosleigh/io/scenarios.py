@@ -16,8 +16,8 @@ from ..errors import HydrosleighError, ScenarioError
 from ..sleigh import PlanarInertia, PlanarSleigh
 from ..sleigh.explicit import TRANSITION
 
-__all__ = ["Initial", "Scenario", "SystemScenario", "default_times", "BUILTIN_SOURCE", "DEFAULT_SAMPLES",
-           "MAX_SAMPLES"]
+__all__ = ["Initial", "ScenarioKind", "Scenario", "SystemScenario", "default_times", "describe_kinds",
+           "BUILTIN_SOURCE", "DEFAULT_SAMPLES", "MAX_SAMPLES"]
 
 BUILTIN_SOURCE = "built-in example"
 DEFAULT_SAMPLES = 1001
@@ -36,9 +36,36 @@ class Initial:
     y: float = 0.0
 
 
+KIND_DESCRIPTIONS = {
+    "geometry": "a planar sleigh given by its geometry ([body], [shape], [fluid])",
+    "inertia": "a planar sleigh given by its total tensor ([inertia])",
+    "system": "a [system] scenario",
+}
+
+
+def describe_kinds(kinds) -> str:
+    """``"a sleigh ... or a [system] scenario"``: the scenario kinds (:data:`schema.SCENARIO_KINDS`) in words."""
+    return " or ".join(KIND_DESCRIPTIONS[kind] for kind in kinds)
+
+
+class ScenarioKind:
+    """What every scenario kind offers: ``source``, ``kind``, ``times``, ``trajectory()``, and
+    :meth:`require`, by which a command states the kinds it takes."""
+
+    source: str
+    kind: str
+
+    def require(self, command: str, kinds) -> None:
+        """Refuse this scenario unless its kind is one of ``kinds`` (a :class:`ScenarioError` in one line,
+        naming the file, the command and the kinds it takes)."""
+        if self.kind not in kinds:
+            raise ScenarioError(f"{command} takes {describe_kinds(kinds)}, not {KIND_DESCRIPTIONS[self.kind]}",
+                                source=self.source)
+
+
 @dataclass(frozen=True, eq=False)
-class Scenario:
-    """A validated scenario.
+class Scenario(ScenarioKind):
+    """A validated planar sleigh scenario (kind ``"geometry"`` or ``"inertia"``).
 
     Attributes
     ----------
@@ -60,6 +87,10 @@ class Scenario:
     initial: Initial | None
     times: np.ndarray | None
     data: dict = field(repr=False)
+
+    @property
+    def kind(self) -> str:
+        return "inertia" if self.geometry is None else "geometry"
 
     @property
     def inertia(self) -> PlanarInertia:
@@ -86,8 +117,8 @@ class Scenario:
 
 
 @dataclass(frozen=True, eq=False)
-class SystemScenario:
-    """A generic EPS scenario: ``[system]`` (algebra, inertia matrix, constraint covectors),
+class SystemScenario(ScenarioKind):
+    """A generic EPS scenario (kind ``"system"``): ``[system]`` (algebra, inertia matrix, constraint covectors),
     ``[initial]`` (``velocity``, optional ``position``), ``[time]`` and optional ``[integration]``."""
 
     source: str
@@ -97,6 +128,7 @@ class SystemScenario:
     times: np.ndarray
     options: dict
     data: dict = field(repr=False)
+    kind = "system"
 
     def trajectory(self):
         with _naming(self.source):

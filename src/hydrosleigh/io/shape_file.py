@@ -21,7 +21,9 @@ def read_shape_file(path: str, density: float | None = None):
     data = read_toml_file(path)
     for key in data:
         if key not in _TABLES:
-            raise ScenarioError(f"unknown table or key (allowed: {', '.join(_TABLES)})", source=path, field=key)
+            raise ScenarioError(f"unknown table or key (allowed: {', '.join(_TABLES)}); added-inertia takes a "
+                                "shape file ([shape], optionally [fluid]), not a scenario of any kind",
+                                source=path, field=key)
     if not isinstance(data.get("shape"), dict):
         raise ScenarioError("missing: a [shape] table is required", source=path, field="shape")
     density = _density(data, path, density)

@@ -1,8 +1,9 @@
 """Body shapes: planar outlines and closed surfaces, validated once at construction.
 
-Every shape is a frozen dataclass in body coordinates (the blade frame of DESIGN.md in the plane, the body
-frame in space). Its added inertia is :func:`hydrosleigh.inertia.added.added_inertia`; the uniform-lamina
-inertia of a planar shape is :func:`lamina_inertia`.
+Every shape is a frozen dataclass in body coordinates (in the plane the blade frame: origin at the contact
+point P, E1 along the blade; the body frame in space). Its added inertia is
+:func:`hydrosleigh.inertia.added.added_inertia`; the uniform-lamina inertia of a planar shape is
+:func:`lamina_inertia`.
 
 Planar shapes
     :class:`Ellipse`, :class:`Circle`, :class:`Superellipse`, :class:`FourierCurve` (smooth: the

@@ -23,7 +23,7 @@ class Ellipse:
     ----------
     semi_axes : (A, B)
         ``A`` lies along the direction at angle ``orientation`` from E1 (the major axis when ``A >= B``,
-        the convention of DESIGN.md). One of them may be 0: the flat plate of length ``2A`` (closed form
+        the convention of docs/design.md). One of them may be 0: the flat plate of length ``2A`` (closed form
         only; the boundary-integral solver needs an interior).
     center : (2,)
         Body coordinates of the centre.

@@ -9,7 +9,8 @@ import numpy as np
 
 from .. import batch
 from ..errors import HydrosleighError
-from ..io import Scenario, scenario_from_mapping
+from ..io import scenario_from_mapping
+from ..io.schema import SLEIGH_KINDS
 from .spec import case_mapping
 
 __all__ = ["MEASURES", "evaluate_chunk"]
@@ -26,8 +27,7 @@ def evaluate_chunk(task: dict) -> list[dict]:
         try:
             scenario = scenario_from_mapping(case_mapping(task["base"], task["parameters"], values),
                                              f"{task['source']} case {row['case']}")
-            if not isinstance(scenario, Scenario):
-                raise HydrosleighError("a sweep needs a planar sleigh scenario, not [system]")
+            scenario.require("sweep", SLEIGH_KINDS)
             row["error"] = ""
         except HydrosleighError as exc:
             scenario, row["error"] = None, " ".join(str(exc).split())

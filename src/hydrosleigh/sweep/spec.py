@@ -15,6 +15,7 @@ import numpy as np
 
 from ..errors import HydrosleighError, ScenarioError
 from ..io import Scenario, scenario_from_mapping
+from ..io.schema import SLEIGH_KINDS
 from ..io.sweep_file import MAX_CASES, SweepFile, read_sweep_file, read_sweep_mapping
 
 __all__ = ["Sweep", "load_sweep", "sweep_from_mapping", "case_mapping"]
@@ -114,9 +115,7 @@ def _check_first_case(sweep: Sweep) -> Scenario:
         raise
     except HydrosleighError as exc:
         raise ScenarioError(str(exc), source=sweep.source, field="sweep.parameters") from exc
-    if not isinstance(scenario, Scenario):
-        raise ScenarioError("a sweep needs a planar sleigh scenario, not [system]", source=sweep.source,
-                            field="system")
+    scenario.require("sweep", SLEIGH_KINDS)
     return scenario
 
 

@@ -1,0 +1,86 @@
+"""Every command on every scenario kind: it runs (exit 0) or refuses with exit 2 and one line saying which
+kinds it takes; never an internal error (exit 1)."""
+
+from __future__ import annotations
+
+import textwrap
+
+import pytest
+
+from hydrosleigh.cli import COMMANDS, main
+
+TIME = "[time]\nstart = -5.0\nstop = 5.0\nsamples = 41\n"
+SLEIGH_INITIAL = "[initial]\nomega = 0.3\nv1 = -1.0\n"
+KINDS = {
+    "geometry": ('[fluid]\ndensity = 1.0\n[body]\nmass = 3.0\ninertia = 1.5\ncenter_of_mass = [0.5, 0.3]\n'
+                 '[shape]\nkind = "ellipse"\nsemi_axes = [2.0, 1.0]\nblade_angle = 0.6\n' + SLEIGH_INITIAL + TIME,
+                 '"body.mass" = { values = [3.0, 4.0] }'),
+    "inertia": ("[inertia]\nJ = 5.0\nL1 = 1.5\nL2 = 0.9\nM = 6.1\nN = 14.2\nZ = 4.4\n" + SLEIGH_INITIAL + TIME,
+                '"inertia.Z" = { values = [4.4, -1.0] }'),
+    "system se2": ('[system]\nalgebra = "se2"\ninertia = [[5.0, -0.9, 1.5], [-0.9, 6.1, 4.4], [1.5, 4.4, 14.2]]\n'
+                   "constraints = [[0, 0, 1]]\n[initial]\nvelocity = [0.3, -1.0, 0.0]\n" + TIME,
+                   '"time.stop" = { values = [5.0, 6.0] }'),
+    "system se3": ('[system]\nalgebra = "se3"\n'
+                   "inertia = [[3,0,0,0,0.2,0],[0,4,0,0,0,0],[0,0,5,0,0,0],"
+                   "[0,0,0,2,0,0],[0.2,0,0,0,3,0],[0,0,0,0,0,4]]\n"
+                   "constraints = [[0,0,0,0,0,1]]\n[initial]\nvelocity = [0.1, 0.2, 0.3, 1.0, 0.5, 0.0]\n" + TIME,
+                   '"time.stop" = { values = [5.0, 6.0] }'),
+}
+SLEIGH = ("geometry", "inertia")
+
+
+def _arguments(command: str, scenario, tmp_path, parameters: str) -> list[str]:
+    """The command line of ``command`` on ``scenario``; a new command must be added here."""
+    out = tmp_path / "out"
+    if command == "simulate":
+        return ["simulate", str(scenario), "--out", str(out), "--no-plot"]
+    if command == "asymptotics":
+        return ["asymptotics", str(scenario), "--json"]
+    if command == "animate":
+        return ["animate", str(scenario), "-o", str(tmp_path / "a.gif"), "--frames", "2", "--dpi", "20"]
+    if command == "report":
+        return ["report", str(scenario), "-o", str(tmp_path / "r.html")]
+    if command == "added-inertia":
+        return ["added-inertia", str(scenario)]
+    if command == "sweep":
+        sweep = tmp_path / "sweep.toml"
+        sweep.write_text(f'base = "{scenario.name}"\n[sweep]\n[sweep.parameters]\n{parameters}\n')
+        return ["sweep", str(sweep), "--out", str(tmp_path / "table.csv"), "--workers", "1", "--no-progress"]
+    if command == "figures":  # the paper's figures: no scenario argument at all
+        return ["figures", str(scenario), "--out", str(out)]
+    raise AssertionError(f"add the command {command!r} to this test: which scenario kinds does it take?")
+
+
+# what each command does with each kind: 0 runs, 2 refuses with one line
+EXPECTED = {
+    "simulate": dict.fromkeys(KINDS, 0),
+    "asymptotics": {kind: 0 if kind in SLEIGH else 2 for kind in KINDS},
+    "animate": {kind: 0 if kind in SLEIGH else 2 for kind in KINDS},
+    "report": {kind: 0 if kind in SLEIGH else 2 for kind in KINDS},
+    "sweep": {kind: 0 if kind in SLEIGH else 2 for kind in KINDS},
+    "added-inertia": dict.fromkeys(KINDS, 2),
+    "figures": dict.fromkeys(KINDS, 2),
+}
+
+
+def _exit_code(argv) -> int:
+    try:
+        return main(argv)
+    except SystemExit as exc:  # argparse
+        return exc.code
+
+
+@pytest.mark.parametrize("command", COMMANDS)
+@pytest.mark.parametrize("kind", list(KINDS))
+def test_every_command_runs_or_refuses_in_one_line(tmp_path, capsys, command, kind):
+    text, parameters = KINDS[kind]
+    scenario = tmp_path / "scenario.toml"
+    scenario.write_text(textwrap.dedent(text))
+    code = _exit_code(_arguments(command, scenario, tmp_path, parameters))
+    err = capsys.readouterr().err
+    assert code == EXPECTED[command][kind], err
+    if code == 2:
+        assert err.count("\n") == 1 and "internal error" not in err, err
+        if command != "figures":
+            assert "takes" in err and str(tmp_path) in err, err
+
