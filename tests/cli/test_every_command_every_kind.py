@@ -46,6 +46,8 @@ def _arguments(command: str, scenario, tmp_path, parameters: str) -> list[str]:
         sweep = tmp_path / "sweep.toml"
         sweep.write_text(f'base = "{scenario.name}"\n[sweep]\n[sweep.parameters]\n{parameters}\n')
         return ["sweep", str(sweep), "--out", str(tmp_path / "table.csv"), "--workers", "1", "--no-progress"]
+    if command == "init":  # writes templates: takes a kind, not a scenario
+        return ["init", str(scenario)]
     if command == "figures":  # the paper's figures: no scenario argument at all
         return ["figures", str(scenario), "--out", str(out)]
     raise AssertionError(f"add the command {command!r} to this test: which scenario kinds does it take?")
@@ -60,6 +62,7 @@ EXPECTED = {
     "sweep": {kind: 0 if kind in SLEIGH else 2 for kind in KINDS},
     "added-inertia": dict.fromkeys(KINDS, 2),
     "figures": dict.fromkeys(KINDS, 2),
+    "init": dict.fromkeys(KINDS, 2),
 }
 
 

@@ -67,6 +67,5 @@ def test_init_refuses_to_overwrite(tmp_path, capsys):
 def test_init_default_kind_and_stdout(tmp_path, capsys):
     assert main(["init", "-o", "-"]) == 0
     assert capsys.readouterr().out == (ROOT / "src/hydrosleigh/data/templates/sleigh.toml").read_text()
-    with pytest.raises(SystemExit) as stop:
-        main(["init", "boat"])
-    assert stop.value.code == 2
+    assert main(["init", "boat"]) == 2
+    assert "kind must be one of sleigh, inertia, system, sweep" in capsys.readouterr().err

@@ -31,8 +31,8 @@ def register(subparsers) -> None:
     parser = subparsers.add_parser(
         "init", help="write a commented template scenario or sweep file",
         description=f"Write a commented template file to edit and run. Kinds: {kinds}.")
-    parser.add_argument("kind", nargs="?", default="sleigh", choices=tuple(KINDS),
-                        help="what the template describes (default: sleigh)")
+    parser.add_argument("kind", nargs="?", default="sleigh", metavar="KIND",
+                        help=f"what the template describes: {', '.join(KINDS)} (default: sleigh)")
     parser.add_argument("-o", "--out", metavar="FILE",
                         help="where to write it (default: scenario.toml, system.toml or sweep.toml; "
                              "'-' prints it); an existing file is not overwritten")
@@ -47,6 +47,9 @@ def template(kind: str) -> str:
 
 
 def run(args) -> int:
+    if args.kind not in KINDS and Path(args.kind).exists():
+        raise HydrosleighError(f"init takes a template kind ({', '.join(KINDS)}), not a scenario file: "
+                               f"{args.kind}; to write a template there, use -o {args.kind}")
     text = template(args.kind)
     if args.out == "-":
         sys.stdout.write(text)
