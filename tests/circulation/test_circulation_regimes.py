@@ -152,3 +152,37 @@ def test_positions_refuse_uniform_motions():
     with pytest.raises(ValueError, match="uniformly"):
         kp.positions(prm, np.array([1.0]))
     assert math.isnan(float(kc.period(prm)))
+
+
+def test_equilibria_of_the_shifted_line_move_on_circles(rng):
+    """Data on the shifted line: uniform motion on the circle of radius |v1/omega| (DOP853, 1e-9), both
+    limit circles that circle."""
+    sleigh = sleigh_at_energy_ratio(rng, 2.0, 0.3, 0.2)
+    omega0, v10 = sleigh.equilibrium_line(0.7)
+    data = sleigh.asymptotics(omega0, v10)
+    assert data.motion == "equilibrium" and data.past_radius == data.future_radius == abs(v10 / omega0)
+    t = np.linspace(-8, 8, 17)
+    ref = reference(sleigh, omega0, v10, t)
+    run = sleigh.trajectory(omega0, v10, t)
+    assert np.max(np.hypot(run.x - ref[:, 3], run.y - ref[:, 4])) < 1e-9
+    centre = np.array(data.limit_centers[1])
+    assert np.allclose(np.hypot(ref[:, 3] - centre[0], ref[:, 4] - centre[1]), data.future_radius, rtol=1e-9)
+
+
+def test_critical_loop_with_a_straight_line_limit():
+    """L1 = L2 = 0: the point of tangency has omega = 0, so the critical loop ends on no circle (radii
+    None) and the heading drifts like log t; positions from the log-substitution vs DOP853 (1e-9 of the
+    path) out to psi = 300, finite at t = 1e8."""
+    inertia = PlanarInertia(J=2.0, L1=0.0, L2=0.0, M=3.0, N=4.0, Z=0.8)
+    sleigh = CirculationSleigh(inertia, circulation=1.0, conformal_center=(0.7, 0.0))
+    omega_t, v1_t = sleigh.equilibrium_line(0.0)
+    assert omega_t == 0.0
+    data = sleigh.asymptotics(-omega_t, -v1_t)
+    assert data.motion == "critical" and data.past_radius is None and data.limit_centers is None
+    prm = sleigh.parameters(-omega_t, -v1_t)
+    t = np.array([-300.0, -20.0, 20.0, 300.0]) / float(prm.rate)
+    ref = reference(sleigh, -omega_t, -v1_t, t)
+    run = sleigh.trajectory(-omega_t, -v1_t, t)
+    assert np.max(np.hypot(run.x - ref[:, 3], run.y - ref[:, 4])) < 1e-9 * np.abs(ref[:, 3:]).max()
+    assert np.max(np.abs(run.phi - ref[:, 2])) < 1e-9 * (1 + np.abs(ref[:, 2]).max())
+    assert np.all(np.isfinite(sleigh.trajectory(-omega_t, -v1_t, np.array([-1e8, 1e8])).position))

@@ -36,7 +36,8 @@ import numpy as np
 
 from . import circulation as kc
 
-__all__ = ["positions", "period_element", "limit_centers", "PSI_CUT"]
+__all__ = ["positions", "period_element", "limit_centers", "uniform_positions", "exact_state", "motion_summary",
+           "PSI_CUT"]
 
 GAUSS_ORDER = 20
 _NODES, _WEIGHTS = np.polynomial.legendre.leggauss(GAUSS_ORDER)
@@ -246,6 +247,15 @@ def _critical_positions(prm, t):
 
 
 # -- public ---------------------------------------------------------------------------------------------
+def uniform_positions(omega, v1, t):
+    """``(phi - phi0, z - z0)`` of the uniform motion with constant ``omega, v1`` (an equilibrium of the
+    shifted line): ``z = v1 t sinc(omega t / 2) e^{i omega t / 2}``, exact and free of the cancellation of
+    ``(v1/omega)(e^{i omega t} - 1)`` at small ``omega t``."""
+    t = np.asarray(t, dtype=np.float64)
+    half = 0.5 * omega * t
+    return omega * t, v1 * t * np.sinc(half / math.pi) * np.exp(1j * half)
+
+
 def positions(prm, t):
     """``(phi - phi0, z - z0)`` at the times ``t`` in the initial body frame (``z`` complex) for one
     motion with parameters ``prm`` (:func:`hydrosleigh.kernels.circulation.parameters`), any regime."""
@@ -257,7 +267,24 @@ def positions(prm, t):
         return _asymptotic_positions(prm, t)
     if prm.motion == kc.CRITICAL:
         return _critical_positions(prm, t)
-    raise ValueError("positions: rest and equilibria move uniformly (hydrosleigh.sleigh.trajectory.uniform_positions)")
+    raise ValueError("positions: rest and equilibria move uniformly (uniform_positions)")
+
+
+def exact_state(J, L1, L2, M, Z, chi, omega0, v10, t, phi0=0.0, x0=0.0, y0=0.0):
+    """``(omega, v1, phi, x, y)`` at the times ``t`` of the motion through ``(omega0, v10)`` and the
+    configuration ``(phi0, x0, y0)`` at ``t = 0``, in every regime with ``chi != 0`` (floats in; the rest
+    and the equilibria of the shifted line move uniformly)."""
+    t = np.asarray(t, dtype=np.float64)
+    prm = _scalars(kc.parameters(J, L1, L2, M, Z, chi, omega0, v10))
+    if prm.motion in (kc.REST, kc.EQUILIBRIUM):
+        omega, v1 = np.full(t.shape, float(omega0)), np.full(t.shape, float(v10))
+        d_phi, z = uniform_positions(omega0, v10, t)
+    else:
+        cos_t, sin_t = kc.angle(prm.motion, prm.A, prm.nu, prm.rate, prm.branch, prm.psi0 + prm.rate * t)
+        omega, v1 = kc.velocities(prm, cos_t, sin_t)
+        d_phi, z = positions(prm, t)
+    z = complex(x0, y0) + complex(math.cos(phi0), math.sin(phi0)) * z
+    return omega, v1, phi0 + d_phi, z.real, z.imag
 
 
 def limit_centers(prm):

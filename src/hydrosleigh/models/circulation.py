@@ -43,7 +43,6 @@ from ..kernels import circulation_paths as kp
 from ..sleigh.asymptotics import Asymptotics, asymptotic_data
 from ..sleigh.planar import PlanarSleigh
 from ..sleigh.planar_inertia import PlanarInertia
-from ..sleigh.trajectory import uniform_positions
 
 __all__ = ["CirculationSleigh", "CirculationAsymptotics", "circulatory_force", "chaplygin_lamb_body",
            "conformal_center_value"]
@@ -255,15 +254,7 @@ class CirculationSleigh:
         if self.chi == 0.0:
             run = self._plain.trajectory(omega0, v10, t, phi0, x0, y0)
             return run.omega, run.v1, run.phi, run.x, run.y
-        prm = self.parameters(omega0, v10)
-        if prm.motion in (kc.REST, kc.EQUILIBRIUM):
-            phi, x, y = uniform_positions(omega0, v10, t, phi0, x0, y0)
-            return np.full(t.shape, omega0), np.full(t.shape, v10), phi, x, y
-        omega, v1 = kc.velocities(prm, *kc.angle(prm.motion, prm.A, prm.nu, prm.rate, prm.branch,
-                                                  prm.psi0 + prm.rate * t))
-        d_phi, z = kp.positions(prm, t)
-        z = complex(x0, y0) + np.exp(1j * phi0) * z
-        return omega, v1, phi0 + d_phi, z.real, z.imag
+        return kp.exact_state(*self._constants(), self.chi, omega0, v10, t, phi0, x0, y0)
 
     # -- asymptotic data ------------------------------------------------------------------------------
     def asymptotics(self, omega0=None, v10=None, phi0=0.0, x0=0.0, y0=0.0) -> CirculationAsymptotics:
