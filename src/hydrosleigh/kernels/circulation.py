@@ -240,6 +240,35 @@ def _asymptotic_denominator(A, nu, sigma, psi):
     return (A - np.abs(nu)) * (A + np.abs(nu)) / (A - sigma * nu) - sigma * nu * _one_minus_sech(psi)
 
 
+def _angle_periodic(A, nu, rate, branch, psi):
+    den = np.abs(nu) + A * np.cos(psi)
+    return -rate * np.sin(psi) / den, branch * (A + np.abs(nu) * np.cos(psi)) / den
+
+
+def _angle_asymptotic(A, nu, rate, branch, psi):
+    den = _asymptotic_denominator(A, nu, branch, psi)
+    return rate * np.tanh(psi) / den, (branch * A * _sech(psi) + nu) / den
+
+
+def _angle_critical(A, nu, rate, branch, psi):
+    r2 = 1.0 / np.hypot(1.0, psi) ** 2
+    return 2.0 * psi * r2, branch * (1.0 - 2.0 * r2)
+
+
+def _by_regime(functions, motion, *args):
+    """Apply the regime's function: only that one for a scalar ``motion``, else each under a mask."""
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        if np.ndim(motion) == 0:
+            function = functions.get(int(motion))
+            if function is not None:
+                return function(*args)
+            shape = np.broadcast(*args).shape
+            return np.zeros(shape), np.zeros(shape)
+        results = {code: fn(*args) for code, fn in functions.items()}
+    kinds = [motion == code for code in results]
+    return tuple(np.select(kinds, [r[k] for r in results.values()], 0.0) for k in range(2))
+
+
 def angle(motion, A, nu, rate, branch, psi):
     """``(cos theta, sin theta)`` at the phase ``psi`` in each regime (module docstring):
 
@@ -249,17 +278,8 @@ def angle(motion, A, nu, rate, branch, psi):
       ``d = A + sigma nu sech psi``;
     * critical: ``cos theta = 2 psi/(1 + psi^2)``, ``sin theta = s (psi^2 - 1)/(psi^2 + 1)``.
     """
-    mu = np.abs(nu)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        den_p = mu + A * np.cos(psi)
-        den_a = _asymptotic_denominator(A, nu, branch, psi)
-        r2 = 1.0 / np.hypot(1.0, psi) ** 2
-        cos_t = np.select([motion == PERIODIC, motion == ASYMPTOTIC, motion == CRITICAL],
-                          [-rate * np.sin(psi) / den_p, rate * np.tanh(psi) / den_a, 2.0 * psi * r2], 0.0)
-        sin_t = np.select([motion == PERIODIC, motion == ASYMPTOTIC, motion == CRITICAL],
-                          [branch * (A + mu * np.cos(psi)) / den_p, (branch * A * _sech(psi) + nu) / den_a,
-                           branch * (1.0 - 2.0 * r2)], 0.0)
-    return cos_t, sin_t
+    return _by_regime({PERIODIC: _angle_periodic, ASYMPTOTIC: _angle_asymptotic, CRITICAL: _angle_critical},
+                      motion, A, nu, rate, branch, psi)
 
 
 def _log1p_over(a, u):
@@ -274,6 +294,35 @@ def _arctan_over(a, w):
     return np.where(aw == 0.0, w, np.arctan(aw) / _safe(a))
 
 
+def _quad_periodic(A, nu, rate, branch, psi0, t):
+    psi, mu = psi0 + rate * t, np.abs(nu)
+    d_cos = -2.0 * np.sin(0.5 * (psi + psi0)) * np.sin(0.5 * rate * t)
+    int_cos = _log1p_over(A, d_cos / (mu + A * np.cos(psi0)))
+    g = (mu + A) * (1.0 + rate / (mu + A)) ** 2
+    w, w0 = -2.0 * np.sin(psi) / (g + 2.0 * A * np.cos(psi)), -2.0 * np.sin(psi0) / (g + 2.0 * A * np.cos(psi0))
+    return int_cos, branch * (A * t / (mu + rate) - 2.0 * (_arctan_over(A, w) - _arctan_over(A, w0)))
+
+
+def _log_cosh(x):
+    """``log cosh x + log 2`` (the constant cancels in differences)."""
+    return np.abs(x) + np.log1p(np.exp(-2.0 * np.abs(x)))
+
+
+def _quad_asymptotic(A, nu, rate, branch, psi0, t):
+    psi = psi0 + rate * t
+    ratio = np.log(_asymptotic_denominator(A, nu, branch, psi) / _asymptotic_denominator(A, nu, branch, psi0))
+    int_cos = (_log_cosh(psi) - _log_cosh(psi0) + ratio) / A
+    k = rate / (A + branch * nu)
+    turn = np.arctan(k * np.tanh(0.5 * psi)) - np.arctan(k * np.tanh(0.5 * psi0))
+    return int_cos, (nu * t + 2.0 * branch * turn) / A
+
+
+def _quad_critical(A, nu, rate, branch, psi0, t):
+    psi = psi0 + rate * t
+    int_cos = 2.0 * (np.log(np.hypot(1.0, psi)) - np.log(np.hypot(1.0, psi0))) / A
+    return int_cos, branch * (t - 2.0 * (np.arctan(psi) - np.arctan(psi0)) / A)
+
+
 def _quadratures(motion, A, nu, rate, branch, psi0, t):
     """``int_0^t cos theta dt`` and ``int_0^t sin theta dt`` in closed form (module docstring).
 
@@ -286,29 +335,10 @@ def _quadratures(motion, A, nu, rate, branch, psi0, t):
     ``k = lambda/(A + sigma nu)``. Critical: ``int cos = [log(1+psi^2) - log(1+psi0^2)]/A``,
     ``int sin = s [t - 2 (arctan psi - arctan psi0)/A]``.
     """
-    psi = psi0 + rate * t
-    mu = np.abs(nu)
-    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        # periodic
-        d_cos = -2.0 * np.sin(0.5 * (psi + psi0)) * np.sin(0.5 * rate * t)
-        cos_p = _log1p_over(A, d_cos / (mu + A * np.cos(psi0)))
-        k_p = rate / (mu + A)
-        g = (mu + A) * (1.0 + k_p) ** 2
-        w, w0 = -2.0 * np.sin(psi) / (g + 2.0 * A * np.cos(psi)), -2.0 * np.sin(psi0) / (g + 2.0 * A * np.cos(psi0))
-        sin_p = branch * (A * t / (mu + rate) - 2.0 * (_arctan_over(A, w) - _arctan_over(A, w0)))
-        # asymptotic
-        safe_a = _safe(A)
-        log_cosh = lambda x: np.abs(x) + np.log1p(np.exp(-2.0 * np.abs(x)))  # noqa: E731 (+ log 2, cancels)
-        ratio = np.log(_asymptotic_denominator(A, nu, branch, psi) / _asymptotic_denominator(A, nu, branch, psi0))
-        cos_a = (log_cosh(psi) - log_cosh(psi0) + ratio) / safe_a
-        k_a = rate / _safe(A + branch * nu)
-        sin_a = (nu * t + 2.0 * branch * (np.arctan(k_a * np.tanh(0.5 * psi)) - np.arctan(k_a * np.tanh(0.5 * psi0))))
-        sin_a = sin_a / safe_a
-        # critical
-        cos_c = 2.0 * (np.log(np.hypot(1.0, psi)) - np.log(np.hypot(1.0, psi0))) / safe_a
-        sin_c = branch * (t - 2.0 * (np.arctan(psi) - np.arctan(psi0)) / safe_a)
-    kinds = [motion == PERIODIC, motion == ASYMPTOTIC, motion == CRITICAL]
-    return np.select(kinds, [cos_p, cos_a, cos_c], 0.0), np.select(kinds, [sin_p, sin_a, sin_c], 0.0)
+    if np.ndim(motion) != 0:  # masked evaluation: no division by a zero A of another regime
+        A = np.where((motion == ASYMPTOTIC) | (motion == CRITICAL), _safe(A), A)
+    return _by_regime({PERIODIC: _quad_periodic, ASYMPTOTIC: _quad_asymptotic, CRITICAL: _quad_critical},
+                      motion, A, nu, rate, branch, psi0, t)
 
 
 def velocities(prm: Parameters, cos_t, sin_t):
@@ -321,6 +351,8 @@ def heading(prm: Parameters, t, omega0=0.0):
     and equilibrium codes, ``omega0 t``)."""
     int_cos, int_sin = _quadratures(prm.motion, prm.A, prm.nu, prm.rate, prm.branch, prm.psi0, t)
     moving = (prm.motion == PERIODIC) | (prm.motion == ASYMPTOTIC) | (prm.motion == CRITICAL)
+    if np.ndim(moving) == 0:
+        return prm.R0 * (prm.e1w * int_cos + prm.e2w * int_sin) if moving else omega0 * np.asarray(t, dtype=np.float64)
     return np.where(moving, prm.R0 * (prm.e1w * int_cos + prm.e2w * int_sin), omega0 * t)
 
 

@@ -41,6 +41,7 @@ __all__ = ["positions", "period_element", "limit_centers", "uniform_positions", 
 
 GAUSS_ORDER = 20
 _NODES, _WEIGHTS = np.polynomial.legendre.leggauss(GAUSS_ORDER)
+_WEIGHTS_C = _WEIGHTS.astype(np.complex128)  # complex @ complex uses BLAS; complex @ float does not
 PSI_CUT = 40.0  # asymptotic window: sech(40) = 8.5e-18
 PSI_INNER = 8.0  # critical: real quadrature inside, u = log|psi| beyond
 PHASE_PER_PANEL = 2.5
@@ -56,7 +57,7 @@ def _gauss(f, a, b):
     for start in range(0, flat_a.size, CHUNK):
         lo, hi = flat_a[start:start + CHUNK], flat_b[start:start + CHUNK]
         half, mid = 0.5 * (hi - lo), 0.5 * (hi + lo)
-        flat_out[start:start + CHUNK] = half * (f(mid[:, None] + half[:, None] * _NODES) @ _WEIGHTS)
+        flat_out[start:start + CHUNK] = half * (f(mid[:, None] + half[:, None] * _NODES) @ _WEIGHTS_C)
     return out
 
 
@@ -215,7 +216,7 @@ def _ray(prm, feet, direction: float):
         half, mid = 0.5 * (edges[k + 1] - edges[k]), 0.5 * (edges[k + 1] + edges[k])
         y = mid + half * _NODES
         values = f(feet[:, None] + 1j * direction * y[None, :])
-        out += half * (values @ _WEIGHTS) * (1j * direction)
+        out += half * (values @ _WEIGHTS_C) * (1j * direction)
     return np.where(feet > 0.0, out, -out)  # int_p^{-inf} = -int_{-inf}^p
 
 
