@@ -200,6 +200,11 @@ _A_STEP = A[:N_STAGES, :N_STAGES]
 _A_EXTRA = A[N_STAGES + 1:]
 
 
+def _combine(weights: np.ndarray, K: np.ndarray) -> np.ndarray:
+    """``sum_s weights[s] K[s]`` for stage derivatives ``K`` ``(s, b, size)`` (one matrix product)."""
+    return (weights @ K.reshape(K.shape[0], -1)).reshape(K.shape[1:])
+
+
 def _rms(x):
     return np.sqrt(np.mean(x * x, axis=1))
 
@@ -225,16 +230,16 @@ def step(rhs, y, f, h):
     K[0] = f
     hh = h[:, None]
     for s in range(1, N_STAGES):
-        K[s] = rhs(y + hh * np.tensordot(_A_STEP[s, :s], K[:s], axes=1))
-    y_new = y + hh * np.tensordot(B, K[:N_STAGES], axes=1)
+        K[s] = rhs(y + hh * _combine(_A_STEP[s, :s], K[:s]))
+    y_new = y + hh * _combine(B, K[:N_STAGES])
     K[N_STAGES] = rhs(y_new)
     return K, y_new
 
 
 def error_norm(K, h, scale):
     """The combined 5th/3rd-order error estimate of DOP853, an RMS norm relative to ``scale``, per system."""
-    err5 = np.tensordot(E5, K, axes=1) / scale
-    err3 = np.tensordot(E3, K, axes=1) / scale
+    err5 = _combine(E5, K) / scale
+    err3 = _combine(E3, K) / scale
     e5, e3 = np.sum(err5 * err5, axis=1), np.sum(err3 * err3, axis=1)
     denominator = e5 + 0.01 * e3
     safe = np.where(denominator > 0.0, denominator, 1.0)
@@ -248,13 +253,13 @@ def dense_coefficients(rhs, K, y_old, y_new, h):
     hh = h[:, None]
     for j, a in enumerate(_A_EXTRA):
         s = N_STAGES + 1 + j
-        K_ext[s] = rhs(y_old + hh * np.tensordot(a[:s], K_ext[:s], axes=1))
+        K_ext[s] = rhs(y_old + hh * _combine(a[:s], K_ext[:s]))
     delta = y_new - y_old
     F = np.empty((INTERPOLATOR_POWER,) + y_old.shape)
     F[0] = delta
     F[1] = hh * K_ext[0] - delta
     F[2] = 2.0 * delta - hh * (K[N_STAGES] + K_ext[0])
-    F[3:] = hh[None] * np.tensordot(D, K_ext, axes=1)
+    F[3:] = hh[None] * (D @ K_ext.reshape(K_ext.shape[0], -1)).reshape((D.shape[0],) + y_old.shape)
     return F
 
 

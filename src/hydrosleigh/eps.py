@@ -46,6 +46,9 @@ INVARIANT_MEASURE_TOLERANCE = 1e-10
 MAX_GRAM_CONDITION = 1e10
 
 
+_ARRAYS = ("inertia", "inverse", "constraints", "gram_inverse", "projector", "quadratic", "force_matrix")
+
+
 def _apply(matrix: np.ndarray, vector: np.ndarray) -> np.ndarray:
     """``matrix @ vector`` over the last axes, broadcasting leading axes (plain matmul when unbatched)."""
     if matrix.ndim == 2:
@@ -70,21 +73,12 @@ class InvariantMeasure:
 class EPSOperators:
     """The maps of EPS systems of one algebra; every array may carry the same leading (batch) axes.
 
-    Attributes
-    ----------
-    algebra : Algebra
-    inertia, inverse : (..., d, d) arrays
-        ``I`` and ``I^-1``.
-    constraints : (..., k, d) array
-        The rows ``nu_i`` of ``N``.
-    gram_inverse : (..., k, k) array
-        ``(N I^-1 N^T)^-1``.
-    projector : (..., d, d) array
-        ``P = 1 - N^T (N I^-1 N^T)^-1 N I^-1``: the constrained momentum rate is ``P f``.
-    quadratic : (..., d, d, d) array
-        ``Q`` with ``P ad*_{I^-1 mu} mu = Q_ilk mu_l mu_k``.
-    force_matrix : (..., d, d) array or None
-        ``F`` of linear forces ``f = F xi`` carried by a stack (the batch integrator); ``None`` for none.
+    ``inertia`` and ``inverse`` ``(..., d, d)`` are ``I`` and ``I^-1``; ``constraints`` ``(..., k, d)`` the
+    rows ``nu_i`` of ``N``; ``gram_inverse`` ``(..., k, k)`` is ``(N I^-1 N^T)^-1``; ``projector``
+    ``(..., d, d)`` is ``P = 1 - N^T (N I^-1 N^T)^-1 N I^-1`` (the constrained rate is ``P f``);
+    ``quadratic`` ``(..., d, d, d)`` is ``Q`` with ``P ad*_{I^-1 mu} mu = Q_ilk mu_l mu_k``;
+    ``force_matrix`` ``(..., d, d)`` is ``F`` of linear forces ``f = F xi`` carried by a stack (the batch
+    integrator), ``None`` for none.
     """
 
     algebra: Algebra
@@ -114,26 +108,23 @@ class EPSOperators:
     def stack(cls, operators, force_matrices=None) -> EPSOperators:
         """One set of operators with a leading axis from several of one algebra and constraint count."""
         operators = list(operators)
-        arrays = {name: np.stack([getattr(op, name) for op in operators])
-                  for name in ("inertia", "inverse", "constraints", "gram_inverse", "projector", "quadratic")}
+        arrays = [np.stack([getattr(op, name) for op in operators]) for name in _ARRAYS[:-1]]
         forces = None
         if force_matrices is not None and any(m is not None for m in force_matrices):
             d = operators[0].algebra.dim
             forces = np.stack([np.zeros((d, d)) if m is None else m for m in force_matrices])
-        return cls(operators[0].algebra, force_matrix=forces, **arrays)
+        return cls(operators[0].algebra, *arrays, forces)
+
+    def _map(self, function) -> EPSOperators:
+        return EPSOperators(self.algebra, *(None if (a := getattr(self, n)) is None else function(a) for n in _ARRAYS))
 
     def take(self, rows) -> EPSOperators:
         """The operators of the systems ``rows`` of a stack."""
-        return EPSOperators(self.algebra, self.inertia[rows], self.inverse[rows], self.constraints[rows],
-                            self.gram_inverse[rows], self.projector[rows], self.quadratic[rows],
-                            None if self.force_matrix is None else self.force_matrix[rows])
+        return self._map(lambda a: a[rows])
 
     def per_sample(self) -> EPSOperators:
         """A stack's operators with a length-1 axis after the system axis (to broadcast against samples)."""
-        def widen(a):
-            return None if a is None else a[:, None]
-        return EPSOperators(self.algebra, *(widen(getattr(self, name)) for name in (
-            "inertia", "inverse", "constraints", "gram_inverse", "projector", "quadratic", "force_matrix")))
+        return self._map(lambda a: a[:, None])
 
     def velocity(self, mu: np.ndarray) -> np.ndarray:
         """``xi = I^-1 mu``."""
