@@ -136,3 +136,14 @@ def test_project_flag_must_be_a_boolean():
     with pytest.raises(HydrosleighError, match="project must be True or False"):
         integrate(PLANAR, XI2, GRID, project="no")
 
+
+
+@pytest.mark.parametrize("call,name", [
+    (lambda: hs.forces.GyroscopicForce(1j * np.eye(3)), "gyroscopic matrix"),
+    (lambda: hs.forces.LinearDamping(np.ones(3) + 1j), "damping coefficients"),
+    (lambda: hs.forces.ExternalForce(np.ones(3) * 1j), "ExternalForce value"),
+    (lambda: hs.forces.ExternalForce(times=[0.0, 1.0], samples=[[1j, 0, 0], [0, 0, 0]]), "ExternalForce samples"),
+])
+def test_complex_forces_are_refused(call, name):
+    with pytest.raises(HydrosleighError, match=f"{name} must hold real numbers, got complex"):
+        call()

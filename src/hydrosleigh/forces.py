@@ -23,6 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ._validate import real_array
 from .errors import HydrosleighError
 
 __all__ = ["Force", "GyroscopicForce", "LinearDamping", "ExternalForce", "as_force", "total_force", "total_power"]
@@ -45,10 +46,7 @@ class Force(abc.ABC):
 
 
 def _square_matrix(value, name: str) -> np.ndarray:
-    try:
-        matrix = np.asarray(value, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise HydrosleighError(f"{name} must be a square matrix of numbers") from exc
+    matrix = real_array(value, name)
     if matrix.ndim != 2 or matrix.shape[0] != matrix.shape[1] or matrix.shape[0] not in (3, 6):
         raise HydrosleighError(f"{name} must be a 3x3 (se(2)) or 6x6 (se(3)) matrix, got shape {matrix.shape}")
     if not np.all(np.isfinite(matrix)):
@@ -89,7 +87,7 @@ class LinearDamping(Force):
     coefficients: np.ndarray
 
     def __post_init__(self):
-        value = np.asarray(self.coefficients, dtype=np.float64) if not callable(self.coefficients) else None
+        value = real_array(self.coefficients, "damping coefficients") if not callable(self.coefficients) else None
         if value is None:
             raise HydrosleighError("damping coefficients must be numbers, not a callable")
         if value.ndim == 1:
@@ -130,8 +128,8 @@ class ExternalForce(Force):
         if (self.value is None) == (self.times is None):
             raise HydrosleighError("ExternalForce needs either value or (times, samples)")
         if self.times is not None:
-            times = np.asarray(self.times, dtype=np.float64)
-            samples = np.asarray(self.samples, dtype=np.float64)
+            times = real_array(self.times, "ExternalForce times")
+            samples = real_array(self.samples, "ExternalForce samples")
             if times.ndim != 1 or times.size < 2 or np.any(np.diff(times) <= 0.0) or not np.all(np.isfinite(times)):
                 raise HydrosleighError("ExternalForce times must be strictly increasing and finite (2+ samples)")
             if samples.ndim != 2 or samples.shape[0] != times.size or not np.all(np.isfinite(samples)):
@@ -139,7 +137,7 @@ class ExternalForce(Force):
             object.__setattr__(self, "times", times)
             object.__setattr__(self, "samples", samples)
         elif not callable(self.value):
-            vector = np.asarray(self.value, dtype=np.float64)
+            vector = real_array(self.value, "ExternalForce value")
             if vector.ndim != 1 or not np.all(np.isfinite(vector)):
                 raise HydrosleighError("ExternalForce value must be a finite covector or a callable f(t, xi)")
             object.__setattr__(self, "value", vector)
