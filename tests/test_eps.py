@@ -322,3 +322,19 @@ def test_integrator_has_its_own_word():
 
     sleigh = PlanarSleigh(PlanarInertia.from_matrix(system.inertia))
     assert sleigh.trajectory(0.3, 1.0, t, method="numeric", integrator="RK23").method == "RK23"
+
+
+def test_projected_rotation_stays_in_so3():
+    """Both integrators re-orthogonalise with lie.se3.nearest_rotation: R^T R = 1 to 1e-13 after 500
+    characteristic times, det R = 1."""
+    from hydrosleigh.batch_eps import integrate_many
+
+    rng = np.random.default_rng(21)
+    system = EPSSystem.underwater_sleigh(random_spd(rng, 6, 5.0), rng.normal(size=3))
+    xi0 = system.velocity(system.project(system.momentum(rng.normal(size=6))))
+    t = np.linspace(0.0, 500.0 / np.linalg.norm(xi0[:3]), 11)
+    for rotations in (system.simulate(xi0, t, project=True, rtol=1e-8, atol=1e-10).rotation,
+                      integrate_many([system], xi0[None], t, rtol=1e-8, atol=1e-10).rotation[0]):
+        defect = np.einsum("nki,nkj->nij", rotations, rotations) - np.eye(3)
+        assert np.max(np.abs(defect)) <= 1e-13
+        np.testing.assert_allclose(np.linalg.det(rotations), 1.0, atol=1e-13)
