@@ -195,3 +195,16 @@ def test_scattering_mirror_symmetry_and_settling():
         scatter(SCATTERER, 1.0, [((-5.0, 2.5), 0.1)])
     with pytest.raises(ValueError, match="stable direction"):
         scatter(SCATTERER, -1.0, [((20.0, 2.5), 0.1)])
+
+
+def test_batch_over_placements_equals_single_runs_and_names_a_failing_case():
+    from hydrosleigh.models.vortices import simulate_placements
+
+    placements = [SEVERAL[:1], SEVERAL[:2], [((0.0, 3.0), -0.7)]]
+    t = np.linspace(0.0, 3.0, 4)
+    runs = simulate_placements(BLADED, placements, t, omega0=0.2, v10=0.5)
+    for vortices, run in zip(placements, runs, strict=True):
+        single = BLADED.simulate(0.2, 0.5, vortices, t)
+        np.testing.assert_array_equal(run.vortices, single.vortices)
+    with pytest.raises(VortexError, match=r"placements\[1\]: vortex\[0\]"):
+        simulate_placements(BLADED, [SEVERAL[:1], [((-0.9, -0.2), 1.0)]], t, omega0=0.2, v10=0.5)

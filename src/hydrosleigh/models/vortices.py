@@ -15,7 +15,8 @@ from .._validate import finite_float, finite_vector, time_grid
 from ..errors import HydrosleighError
 from ..kernels import vortices as kernel
 
-__all__ = ["PointVortex", "CylinderWithVortices", "BladedCylinderWithVortices", "VortexRun", "VortexError"]
+__all__ = ["PointVortex", "CylinderWithVortices", "BladedCylinderWithVortices", "VortexRun", "VortexError",
+           "simulate_placements"]
 
 
 class VortexError(HydrosleighError):
@@ -242,3 +243,24 @@ class BladedCylinderWithVortices:
             phi=states[:, 2],
             omega=states[:, 4],
         )
+
+
+def simulate_placements(body, placements, t, **initial) -> list[VortexRun]:
+    """Run ``body`` (a :class:`CylinderWithVortices` or :class:`BladedCylinderWithVortices`) once for each
+    vortex placement in ``placements`` (each a sequence of ``(position, strength)``), with the same
+    initial data of the body (``center``, ``velocity`` or ``omega0``, ``v10``, ...) passed as keywords.
+
+    A placement that fails (a vortex inside the body, a close approach) raises with its index.
+    """
+    runs = []
+    for index, vortices in enumerate(placements):
+        try:
+            if isinstance(body, BladedCylinderWithVortices):
+                runs.append(body.simulate(initial["omega0"], initial["v10"], vortices, t,
+                                          **{k: v for k, v in initial.items() if k not in ("omega0", "v10")}))
+            else:
+                runs.append(body.simulate(initial["center"], initial["velocity"], vortices, t,
+                                          **{k: v for k, v in initial.items() if k not in ("center", "velocity")}))
+        except VortexError as exc:
+            raise VortexError(f"placements[{index}]: {exc}") from exc
+    return runs
