@@ -151,8 +151,8 @@ def discretize(boundary, total: int, grading: int = 8) -> Nodes:
     return Nodes(z, dz, d2z, parameter, total, active)
 
 
-def operators(nodes: Nodes) -> tuple[np.ndarray, np.ndarray]:
-    """The Nyström matrices ``1/2 I - K`` and ``S`` on the active nodes.
+def operators(nodes: Nodes, double_layer: bool = True) -> tuple[np.ndarray | None, np.ndarray]:
+    """The Nyström matrices ``1/2 I - K`` and ``S`` on the active nodes (``None, S`` without the double layer).
 
     .. math::
         K_{ij} = h\\,\\frac{(x_i - x_j)\\cdot \\nu_j}{2\\pi|x_i - x_j|^2}, \\qquad
@@ -170,13 +170,13 @@ def operators(nodes: Nodes) -> tuple[np.ndarray, np.ndarray]:
     weight = speed / (2.0 * _TWO_PI)
     table = _circulant_table(nodes.total)
     index = np.flatnonzero(active)
-    double = np.empty((size, size))
+    double = np.empty((size, size) if double_layer else (min(size, _BLOCK), size))
     single = np.empty((size, size))
     for first in range(0, size, _BLOCK):
         rows = slice(first, min(first + _BLOCK, size))
         dx = np.subtract.outer(x[rows], x)
         dy = np.subtract.outer(y[rows], y)
-        d2 = np.multiply(dx, dx, out=double[rows])
+        d2 = np.multiply(dx, dx, out=double[rows] if double_layer else double[:rows.stop - rows.start])
         d2 += dy * dy
         diagonal = (np.arange(rows.start, rows.stop) - rows.start, np.arange(rows.start, rows.stop))
         d2[diagonal] = 1.0
@@ -185,13 +185,17 @@ def operators(nodes: Nodes) -> tuple[np.ndarray, np.ndarray]:
         block *= -h
         block += table[(index[rows, None] - index[None, :]) % nodes.total]
         block *= weight
+        if not double_layer:
+            continue
         dx *= nx
         dy *= ny
         dx += dy
         np.divide(dx, d2, out=double[rows])
+    np.fill_diagonal(single, weight * (table[0] - 2.0 * h * np.log(speed)))
+    if not double_layer:
+        return None, single
     curvature = np.imag(np.conj(dz) * d2z) / speed**2
     np.fill_diagonal(double, -h * curvature / (2.0 * _TWO_PI))
-    np.fill_diagonal(single, weight * (table[0] - 2.0 * h * np.log(speed)))
     if nodes.cells is not None:
         _exact_cell_columns(double, x + 1j * y, nodes)
     double *= -1.0
