@@ -93,9 +93,9 @@ def trace_form(xi: np.ndarray) -> float:
 
 
 def reconstruction_rhs(rotation: np.ndarray, xi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """``R' = R hat(omega)``, ``x' = R V`` (eq. (1) of [1]_)."""
+    """``R' = R hat(omega)``, ``x' = R V`` (eq. (1) of [1]_), batched over leading axes."""
     xi = np.asarray(xi, dtype=np.float64)
-    return rotation @ skew(xi[:3]), rotation @ xi[3:]
+    return rotation @ skew(xi[..., :3]), np.einsum("...ij,...j->...i", rotation, xi[..., 3:])
 
 
 ROTATION_DEFECT_LIMIT = 0.5

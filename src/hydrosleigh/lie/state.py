@@ -62,8 +62,7 @@ class StateLayout:
         if self.planar:
             return se2.reconstruction_rhs(y[..., d:d + 3], xi)
         rotation = y[..., d:d + 9].reshape(y.shape[:-1] + (3, 3))
-        d_rotation = rotation @ se3.skew(xi[..., :3])
-        d_position = np.einsum("...ij,...j->...i", rotation, xi[..., 3:])
+        d_rotation, d_position = se3.reconstruction_rhs(rotation, xi)
         return np.concatenate([d_rotation.reshape(y.shape[:-1] + (9,)), d_position], axis=-1)
 
     def rhs(self, y: np.ndarray, d_mu: np.ndarray, xi: np.ndarray) -> np.ndarray:
