@@ -147,3 +147,12 @@ def test_project_flag_must_be_a_boolean():
 def test_complex_forces_are_refused(call, name):
     with pytest.raises(HydrosleighError, match=f"{name} must hold real numbers, got complex"):
         call()
+
+
+def test_rotation_written_to_six_digits_is_accepted():
+    c = 0.707107  # cos 45 degrees to six digits: max |R^T R - 1| ~ 5e-7
+    R = np.array([[c, -c, 0.0], [c, c, 0.0], [0.0, 0.0, 1.0]])
+    traj = integrate(SPATIAL, XI3, GRID, orientation0=R)
+    assert np.max(np.abs(traj.rotation[0].T @ traj.rotation[0] - np.eye(3))) <= 1e-15
+    with pytest.raises(HydrosleighError, match="not a rotation"):
+        integrate(SPATIAL, XI3, GRID, orientation0=np.array([[0.7, -0.7, 0.0], [0.7, 0.7, 0.0], [0.0, 0.0, 1.0]]))

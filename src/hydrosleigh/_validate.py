@@ -26,8 +26,9 @@ __all__ = ["MAX_MAGNITUDE", "TOO_LARGE", "ROTATION_TOLERANCE", "finite_float", "
 # would overflow float64, and no physical sleigh needs them in any consistent units.
 MAX_MAGNITUDE = 1e50
 TOO_LARGE = f"must be at most {MAX_MAGNITUDE:.0e} in magnitude (larger values overflow derived quantities)"
-# How far from orthogonal (max |R^T R - 1|) a given rotation matrix may be; it is then made exact.
-ROTATION_TOLERANCE = 1e-10
+# How far from orthogonal (max |R^T R - 1|) a given rotation matrix may be (entries written to about six
+# digits pass); the integrators then replace it by the nearest rotation.
+ROTATION_TOLERANCE = 1e-6
 _TINY = np.finfo(np.float64).tiny
 
 
