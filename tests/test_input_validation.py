@@ -103,6 +103,7 @@ def test_bad_tolerances(call, name):
     (lambda: hs.PlanarSleigh(hs.PlanarInertia.from_matrix(PLANAR.inertia)).trajectory(
         0.3, 1.0, GRID, method="numeric", projct=True), "projct"),
     (lambda: integrate_many([PLANAR], [XI2], GRID, orientation=[0.0]), "orientation"),
+    (lambda: hs.EPSSystem("se2", np.eye(3), constraint=[[0.0, 0.0, 1.0]]), "constraint"),
 ])
 def test_unknown_options_are_named(call, option):
     with pytest.raises(HydrosleighError, match=rf"unknown option '{option}'"):

@@ -164,12 +164,12 @@ def checked_options(function):
     :class:`HydrosleighError` naming it instead of Python's TypeError. The signature is unchanged."""
     parameters = inspect.signature(function).parameters
     allowed = [n for n, p in parameters.items() if p.kind in (p.KEYWORD_ONLY, p.POSITIONAL_OR_KEYWORD)]
-    options = [n for n, p in parameters.items() if p.kind is p.KEYWORD_ONLY]
+    options = [n for n, p in parameters.items() if p.kind is p.KEYWORD_ONLY] or [n for n in allowed if n != "self"]
 
     @functools.wraps(function)
     def wrapper(*args, **kwargs):
         if not set(kwargs) <= set(allowed):
-            check_options(kwargs, options, function.__name__)
+            check_options(kwargs, options, function.__qualname__.replace(".__init__", ""))
         return function(*args, **kwargs)
 
     return wrapper

@@ -33,7 +33,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._validate import finite_float, finite_vector, symmetric_positive_definite
+from ._validate import checked_options, finite_float, finite_vector, symmetric_positive_definite
 from .errors import ConstraintError, HydrosleighError
 from .forces import Force, GyroscopicForce, LinearDamping, as_force, total_force, total_power
 from .lie import Algebra, get_algebra
@@ -408,3 +408,6 @@ class EPSSystem:
     def __repr__(self) -> str:
         return (f"EPSSystem(algebra={self.algebra.name!r}, constraints={len(self.constraints)}, "
                 f"forces={len(self.forces)})")
+
+
+EPSSystem.__init__ = checked_options(EPSSystem.__init__)
