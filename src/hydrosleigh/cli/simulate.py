@@ -53,7 +53,10 @@ def describe(scenario, trajectory, asymptotics) -> str:
         f"  energy {fmt(trajectory.energy[0])}, drift {trajectory.energy_drift:.2e}, "
         f"constraint residual {trajectory.max_constraint_residual:.2e}",
     ]
-    if a.radius is not None and a.regime == "transition":
+    motion = getattr(a, "motion", None)
+    if motion in ("periodic", "asymptotic", "critical"):
+        lines.append(circulation_lines(a))
+    elif a.radius is not None and a.regime == "transition":
         past, future = a.limit_centers
         lines += [
             f"  t -> -inf: {a.past_rotation} circle, radius {fmt(a.radius)}, centre {fmt(past)}",
@@ -67,6 +70,20 @@ def describe(scenario, trajectory, asymptotics) -> str:
     else:
         lines.append(f"  uniform motion ({a.regime}): omega={fmt(trajectory.omega[0])}, v1={fmt(trajectory.v1[0])}")
     return "\n".join(lines)
+
+
+def circulation_lines(a) -> str:
+    """The motion with circulation (issue 11): its regime and the data of that regime."""
+    if a.motion == "periodic":
+        where = (f"turns about {fmt(a.drift_center)}" if a.drift_center is not None
+                 else f"drifts with mean velocity {fmt(a.drift_velocity)}")
+        return (f"  periodic motion (energy below the critical {fmt(a.critical_energy)}): period {fmt(a.period)}, "
+                f"rotation per period {fmt(a.rotation_per_period)} rad; the path {where}")
+    circles = (f"t -> -inf: {a.past_rotation} circle, radius {fmt(a.past_radius)}; t -> +inf: {a.limit_rotation} "
+               f"circle, radius {fmt(a.future_radius)}")
+    if a.limit_centers is not None:
+        circles += f"; centres {fmt(a.limit_centers[0])}, {fmt(a.limit_centers[1])}, distance {fmt(a.center_distance)}"
+    return f"  {a.motion} motion (critical energy {fmt(a.critical_energy)}): {circles}"
 
 
 def run(args) -> int:

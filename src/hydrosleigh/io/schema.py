@@ -132,7 +132,11 @@ _ORIENTATION = Key("orientation", NUMBER, "counterclockwise angle from E1 to the
 SCENARIO_TABLES: tuple[Table, ...] = (
     Table("fluid", "the ideal fluid around the body", (
         Key("density", NUMBER, "fluid density (per unit area in the plane)", 1.0, "nonnegative"),
-    ), kinds=("geometry", "system")),
+        Key("circulation", NUMBER, "circulation Gamma around the profile, counterclockwise positive; the "
+            "Kutta-Joukowski force kappa e3 x V_C acts at the conformal centre C, kappa = density x circulation "
+            "(planar sleighs; with [inertia] the table takes only circulation and density)", 0.0,
+            kinds=SLEIGH_KINDS),
+    ), kinds=SCENARIO_KINDS),
     Table("body", "the rigid body, in the blade frame (planar) or the body frame (se3)", (
         Key("mass", NUMBER, "mass of the body", check="positive"),
         Key("inertia", ANY, "moment of inertia about the centre of mass (a number; se3: a 3x3 matrix)",
@@ -154,6 +158,8 @@ SCENARIO_TABLES: tuple[Table, ...] = (
         Key("N", NUMBER, "entry of v2"),
         Key("Z", NUMBER, "entry coupling v1 and v2"),
         Key("matrix", MATRIX3, "the whole 3x3 tensor instead of J, L1, L2, M, N, Z"),
+        Key("conformal_center", PAIR, "body coordinates of the profile's conformal centre relative to the "
+            "contact point, in blade axes (where [fluid] circulation acts)", (0.0, 0.0)),
     ), kinds=("inertia",)),
     Table("initial", "the state at t = 0", (
         Key("omega", NUMBER, "angular velocity", kinds=SLEIGH_KINDS),

@@ -6,10 +6,11 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import HydrosleighError, ScenarioError
+from ..models.circulation import CirculationSleigh, shape_conformal_center
 from ..shapes import PLANAR_SHAPES
 from ..sleigh import EllipticSleigh, PlanarInertia, PlanarSleigh, RigidSleigh
 from . import schema
-from .scenarios import MAX_SAMPLES, Initial, default_times
+from .scenarios import DEFAULT_SAMPLES, MAX_SAMPLES, Initial, default_times
 from .shape_table import shape_from_mapping
 from .values import ValueReader, type_name
 
@@ -17,6 +18,7 @@ __all__ = ["SleighReader"]
 
 _TABLES = {table.name: None if table.open_keys else set(table.names) for table in schema.SCENARIO_TABLES}
 _ELLIPSE_KEYS = set(schema.SLEIGH_ELLIPSE_KEYS)
+_CIRCULATION_KEYS = {"circulation", "density"}
 
 
 class SleighReader(ValueReader):
@@ -24,11 +26,13 @@ class SleighReader(ValueReader):
 
     def check_tables(self, data: dict) -> None:
         self.check_keys(data)
-        if "inertia" in data and any(t in data for t in ("body", "shape", "fluid")):
-            raise self.error("inertia", "give either [inertia] or the geometry ([body], [shape], [fluid]), not both")
+        fluid_only_circulates = "inertia" in data and set(data.get("fluid", {})) <= _CIRCULATION_KEYS
+        if "inertia" in data and (any(t in data for t in ("body", "shape")) or not fluid_only_circulates):
+            raise self.error("inertia", "give either [inertia] or the geometry ([body], [shape], [fluid]), not both"
+                             " (with [inertia], [fluid] takes only circulation and density)")
         if "inertia" not in data and "body" not in data:
             raise self.error("body", "missing: give the geometry ([body], [shape], [fluid]) or [inertia]")
-        if "fluid" in data and "shape" not in data:
+        if "fluid" in data and "shape" not in data and "inertia" not in data:
             raise self.error("shape", "missing: [fluid] needs a [shape] to compute the added inertia")
 
     def check_keys(self, data: dict) -> None:
@@ -47,16 +51,33 @@ class SleighReader(ValueReader):
     def sleigh(self, data: dict):
         try:
             if "inertia" in data:
-                return PlanarSleigh(self.total_tensor(data["inertia"])), None
-            geometry = self.geometry(data)
-            return PlanarSleigh(geometry.total_inertia()), geometry
+                inertia, geometry = self.total_tensor(data["inertia"]), None
+            else:
+                geometry = self.geometry(data)
+                inertia = geometry.total_inertia()
         except ScenarioError:
             raise
         except HydrosleighError as exc:
             table = "inertia" if "inertia" in data else "body"
             raise self.error(table, str(exc)) from exc
+        fluid = data.get("fluid", {})
+        circulation = self.number(fluid, "fluid", "circulation", default=0.0)
+        if circulation == 0.0:
+            return PlanarSleigh(inertia), geometry
+        density = self.number(fluid, "fluid", "density", default=1.0, nonnegative=True)
+        return CirculationSleigh(inertia, circulation, density, self.conformal_center(data, geometry)), geometry
+
+    def conformal_center(self, data: dict, geometry) -> tuple[float, float]:
+        """``[inertia] conformal_center``, or the conformal centre of the geometry's shape."""
+        if "inertia" in data:
+            return self.pair(data["inertia"], "inertia", "conformal_center", default=(0.0, 0.0))
+        try:
+            return shape_conformal_center(geometry)
+        except HydrosleighError as exc:
+            raise self.error("fluid.circulation", str(exc)) from exc
 
     def total_tensor(self, table: dict) -> PlanarInertia:
+        table = {key: value for key, value in table.items() if key != "conformal_center"}
         if "matrix" in table:
             if len(table) > 1:
                 raise self.error("inertia.matrix", "give either matrix or J, L1, L2, M, N, Z, not both")
@@ -131,6 +152,8 @@ class SleighReader(ValueReader):
         )
 
     def times(self, table: dict | None, sleigh: PlanarSleigh, initial: Initial | None):
+        if table is None and isinstance(sleigh, CirculationSleigh) and initial is not None:
+            return sleigh.default_times(initial.omega, initial.v1, DEFAULT_SAMPLES)
         if table is None:
             return default_times(sleigh, initial) if initial is not None else None
         start = self.number(table, "time", "start")

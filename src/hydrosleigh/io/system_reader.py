@@ -24,6 +24,9 @@ class SystemReader(SleighReader):
             if name not in allowed:
                 raise self.error(name, f"not allowed in a [system] scenario (allowed: {', '.join(sorted(allowed))})")
         self.check_keys(data)
+        if "circulation" in data.get("fluid", {}):
+            raise self.error("fluid.circulation", "only for a planar sleigh scenario ([inertia] or [body] with a 2D "
+                             "[shape]), not a [system] one")
         table = data["system"]
         algebra = table.get("algebra")
         if algebra not in ("se2", "se3"):

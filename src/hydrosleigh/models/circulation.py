@@ -40,12 +40,16 @@ from ..errors import HydrosleighError
 from ..forces import GyroscopicForce
 from ..kernels import circulation as kc
 from ..kernels import circulation_paths as kp
+from ..shapes import Circle, Ellipse, Superellipse
+from ..sleigh import EllipticSleigh
 from ..sleigh.asymptotics import Asymptotics, asymptotic_data
 from ..sleigh.planar import PlanarSleigh
 from ..sleigh.planar_inertia import PlanarInertia
 
 __all__ = ["CirculationSleigh", "CirculationAsymptotics", "circulatory_force", "chaplygin_lamb_body",
-           "conformal_center_value"]
+           "conformal_center_value", "shape_conformal_center"]
+
+DEFAULT_PSI_SPAN = {kc.ASYMPTOTIC: 12.0, kc.CRITICAL: 30.0}  # default time grids, in the phase psi
 
 # the zero-circulation regimes under the names of the circulation regimes (the motion is the same)
 _ZERO_CHI_MOTION = {"transition": "asymptotic", "equilibrium": "equilibrium", "rest": "rest",
@@ -85,6 +89,32 @@ def conformal_center_value(value, name: str = "conformal_center") -> tuple[float
     """``value`` as two finite floats, or an error naming ``name``."""
     centre = finite_vector(value, name, 2)
     return float(centre[0]), float(centre[1])
+
+
+def shape_conformal_center(geometry) -> tuple[float, float]:
+    """The conformal centre of a sleigh geometry's profile, in blade axes relative to P.
+
+    A profile symmetric under the half-turn about a point has its conformal centre there (the exterior
+    map ``z = C w + c0 + c1/w + ...`` commutes with ``z -> 2p - z``, ``w -> -w``, so ``c0 = p``): the centre
+    of an :class:`~hydrosleigh.EllipticSleigh` (its map ``z = c + e^{i theta}((A+B)/2 w + (A-B)/(2w))``
+    has constant term ``c``), and of an ellipse, circle or superellipse ``shape`` of a
+    :class:`~hydrosleigh.RigidSleigh` (shapes are given in the blade frame). Other profiles need the
+    boundary-integral conformal centre (:mod:`hydrosleigh.inertia.conformal`).
+    """
+    if isinstance(geometry, EllipticSleigh):
+        return conformal_center_value(geometry.center)
+    shape = getattr(geometry, "shape", None)
+    if shape is None:
+        raise HydrosleighError("circulation needs a profile: give a [shape] (or [inertia] with conformal_center)")
+    if isinstance(shape, Circle | Ellipse | Superellipse):
+        return conformal_center_value(shape.center)
+    try:
+        from ..inertia.conformal import conformal_center
+    except ImportError:
+        raise HydrosleighError(
+            f"the conformal centre of a {type(shape).__name__} profile is not available in this version; give the "
+            "total tensor in [inertia] with conformal_center") from None
+    return conformal_center_value(conformal_center(shape))
 
 
 def circulatory_force(circulation: float, density: float = 1.0, conformal_center=(0.0, 0.0)) -> GyroscopicForce:
@@ -255,6 +285,22 @@ class CirculationSleigh:
             run = self._plain.trajectory(omega0, v10, t, phi0, x0, y0)
             return run.omega, run.v1, run.phi, run.x, run.y
         return kp.exact_state(*self._constants(), self.chi, omega0, v10, t, phi0, x0, y0)
+
+    def default_times(self, omega0, v10, samples: int = 1001) -> np.ndarray:
+        """A time grid showing the motion: three periods, the transition (``psi`` in [-12, 12]), the
+        critical loop (``psi`` in [-30, 30]), or ``t`` in [-10, 10] for uniform motions."""
+        if self.chi == 0.0:
+            sol = self._plain.solution(omega0, v10)
+            if sol.A > 0.0 and sol.regime == "transition":
+                return sol.time_shift + np.linspace(-12.0, 12.0, samples) / sol.A
+            return np.linspace(-10.0, 10.0, samples)
+        prm = self.parameters(omega0, v10)
+        if prm.motion == kc.PERIODIC:
+            return np.linspace(-1.5, 1.5, samples) * float(kc.period(prm))
+        span = DEFAULT_PSI_SPAN.get(int(prm.motion))
+        if span is None:
+            return np.linspace(-10.0, 10.0, samples)
+        return (np.linspace(-span, span, samples) - float(prm.psi0)) / float(prm.rate)
 
     # -- asymptotic data ------------------------------------------------------------------------------
     def asymptotics(self, omega0=None, v10=None, phi0=0.0, x0=0.0, y0=0.0) -> CirculationAsymptotics:
