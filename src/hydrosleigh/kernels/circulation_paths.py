@@ -37,7 +37,14 @@ import numpy as np
 from . import circulation as kc
 
 __all__ = ["positions", "period_element", "limit_centers", "uniform_positions", "exact_state", "motion_summary",
-           "PSI_CUT"]
+           "asymptotic_fields", "CIRCULATION_FIELDS", "PSI_CUT"]
+
+#: The fields that the circulation adds to the asymptotic data (``None`` where undefined).
+CIRCULATION_FIELDS = ("motion", "critical_energy", "period", "rotation_per_period", "drift_center", "drift_velocity",
+                      "past_radius", "future_radius")
+# the zero-circulation regimes under the names of the circulation regimes (the motion is the same)
+ZERO_CHI_MOTION = {"transition": "asymptotic", "equilibrium": "equilibrium", "rest": "rest",
+                    "all-equilibria": "all-equilibria"}
 
 GAUSS_ORDER = 20
 _NODES, _WEIGHTS = np.polynomial.legendre.leggauss(GAUSS_ORDER)
@@ -373,3 +380,39 @@ def motion_summary(prm, omega0: float, v10: float, phi0: float = 0.0, x0: float 
             out.update(limit_centers=tuple(_space(z0, phi0, c) for c in centres),
                        center_distance=abs(centres[1] - centres[0]))
     return out
+
+
+def asymptotic_fields(base: dict, J, L1, L2, M, Z, chi, initial=None) -> dict:
+    """The asymptotic data with circulation, from the zero-circulation data ``base`` of the same tensor.
+
+    ``initial`` is ``(omega0, v10, phi0, x0, y0)`` or ``None``. With ``chi = kappa c1 = 0`` the motion is
+    that without circulation: ``base`` (computed with the initial data) is kept and the fields of
+    :data:`CIRCULATION_FIELDS` are added. Otherwise ``base`` is the initial-data-free data: the fields
+    that belong to the motion without circulation (``radius``, ``center_point``, Theorem 4.2's
+    ``center_distance``, ``turning_angle``, ``loops``, the senses) are replaced by those of the motion
+    with circulation (:func:`motion_summary`).
+    """
+    data = dict(base)
+    data.update(dict.fromkeys(CIRCULATION_FIELDS))
+    critical = float(kc.critical_energy(J, L1, L2, M, Z, chi))
+    data["critical_energy"] = critical if math.isfinite(critical) else None
+    if chi == 0.0:
+        if data.get("regime") is not None:
+            data["motion"] = ZERO_CHI_MOTION[data["regime"]]
+            if data["regime"] in ("transition", "equilibrium"):
+                data.update(past_radius=data["radius"], future_radius=data["radius"])
+        return data
+    data.update(radius=None, center_point=None, center_distance=None, turning_angle=None, loops=None,
+                limit_rotation=None, past_rotation=None)
+    if initial is None:
+        return data
+    omega0, v10, phi0, x0, y0 = (float(v) for v in initial)
+    prm = _scalars(kc.parameters(J, L1, L2, M, Z, chi, omega0, v10))
+    data.update(motion_summary(prm, omega0, v10, phi0, x0, y0))
+    data.update(energy=float(kc.energy(J, L2, M, omega0, v10)), A=prm.A, regime=data["motion"], sigma=None,
+                time_shift=None)
+    if prm.motion in (kc.ASYMPTOTIC, kc.CRITICAL):
+        data["time_shift"] = -prm.psi0 / prm.rate
+        if prm.motion == kc.ASYMPTOTIC:
+            data["sigma"] = int(prm.branch)
+    return data

@@ -51,9 +51,6 @@ __all__ = ["CirculationSleigh", "CirculationAsymptotics", "circulatory_force", "
 
 DEFAULT_PSI_SPAN = {kc.ASYMPTOTIC: 12.0, kc.CRITICAL: 30.0}  # default time grids, in the phase psi
 
-# the zero-circulation regimes under the names of the circulation regimes (the motion is the same)
-_ZERO_CHI_MOTION = {"transition": "asymptotic", "equilibrium": "equilibrium", "rest": "rest",
-                    "all-equilibria": "all-equilibria"}
 
 
 @dataclass(frozen=True)
@@ -246,7 +243,7 @@ class CirculationSleigh:
         """"periodic", "asymptotic", "critical", "equilibrium" or "rest" (the zero-circulation names
         mapped likewise when ``kappa c1 = 0``)."""
         if self.chi == 0.0:
-            return _ZERO_CHI_MOTION[self._plain.solution(omega0, v10).regime]
+            return kp.ZERO_CHI_MOTION[self._plain.solution(omega0, v10).regime]
         return kc.MOTIONS[int(self.parameters(omega0, v10).motion)]
 
     def trajectory(self, omega0, v10, t, phi0=0.0, x0=0.0, y0=0.0, method="exact", **options) -> PlanarTrajectory:
@@ -306,30 +303,14 @@ class CirculationSleigh:
     def asymptotics(self, omega0=None, v10=None, phi0=0.0, x0=0.0, y0=0.0) -> CirculationAsymptotics:
         """The asymptotic data of :meth:`PlanarSleigh.asymptotics` with the circulation fields of
         :class:`CirculationAsymptotics`; with ``kappa c1 = 0`` the zero-circulation data unchanged."""
-        critical = self.critical_energy
-        extra = {"critical_energy": critical if np.isfinite(critical) else None}
-        if self.chi == 0.0:
-            base = self._plain.asymptotics(omega0, v10, phi0, x0, y0).__dict__
-            if base["regime"] is not None:
-                extra["motion"] = _ZERO_CHI_MOTION[base["regime"]]
-                if base["regime"] in ("transition", "equilibrium"):
-                    extra.update(past_radius=base["radius"], future_radius=base["radius"])
-            return CirculationAsymptotics(**base, **extra)
-        data = asymptotic_data(self.inertia)
-        data.update(radius=None, center_point=None, center_distance=None, turning_angle=None, loops=None,
-                    limit_rotation=None, past_rotation=None)
         if (omega0 is None) != (v10 is None):
             raise HydrosleighError("asymptotics: give both omega0 and v10, or neither")
+        initial = None
         if omega0 is not None:
-            prm = self.parameters(omega0, v10)
-            summary = kp.motion_summary(prm, float(omega0), float(v10), finite_float(phi0, "phi0"),
-                                        finite_float(x0, "x0"), finite_float(y0, "y0"))
-            data.update(energy=float(self.energy(omega0, v10)), A=float(prm.A), regime=summary["motion"])
-            if prm.motion in (kc.ASYMPTOTIC, kc.CRITICAL):
-                data.update(time_shift=float(-prm.psi0 / prm.rate))
-                if prm.motion == kc.ASYMPTOTIC:
-                    data.update(sigma=int(prm.branch))
-            data.update({key: summary.pop(key) for key in ("limit_centers", "center_distance", "limit_rotation",
-                                                           "past_rotation")})
-            extra.update(summary)
-        return CirculationAsymptotics(**data, **extra)
+            initial = (finite_float(omega0, "omega0"), finite_float(v10, "v10"), finite_float(phi0, "phi0"),
+                       finite_float(x0, "x0"), finite_float(y0, "y0"))
+        if self.chi == 0.0:
+            base = self._plain.asymptotics(omega0, v10, phi0, x0, y0).__dict__
+        else:
+            base = asymptotic_data(self.inertia)
+        return CirculationAsymptotics(**kp.asymptotic_fields(base, *self._constants(), self.chi, initial))
