@@ -89,3 +89,19 @@ def test_other_profiles_need_the_boundary_integral_conformal_centre(tmp_path, ca
         return
     scenario = load_scenario(path)
     assert np.allclose(scenario.sleigh.conformal_center, conformal_center(scenario.geometry.shape), atol=1e-12)
+
+
+def test_half_turn_symmetric_profiles_against_the_boundary_integral_centre():
+    """The shortcut of shape_conformal_center (centre of the half-turn symmetry) against the known map of
+    the ellipse (c0 = centre) and bem's boundary-integral conformal centre (1e-10)."""
+    from hydrosleigh import EllipticSleigh, RigidSleigh, shapes
+    from hydrosleigh.inertia.conformal import conformal_center, ellipse_exterior_map
+
+    elliptic = EllipticSleigh((2.0, 1.0), 3.0, 1.5, blade_angle=0.6, center=(0.4, -0.1))
+    known = ellipse_exterior_map((2.0, 1.0), (0.4, -0.1), -0.6).c0
+    assert shape_conformal_center(elliptic) == (known.real, known.imag)
+    for shape in (shapes.Ellipse((2.0, 1.0), center=(0.3, -0.2), orientation=0.4),
+                  shapes.Circle(0.7, center=(-0.5, 0.1)),
+                  shapes.Superellipse((1.5, 1.0), 4.0, center=(0.2, 0.6), orientation=-0.3)):
+        rigid = RigidSleigh(2.0, 1.0, shape=shape)
+        assert np.allclose(shape_conformal_center(rigid), conformal_center(shape), atol=1e-10)
