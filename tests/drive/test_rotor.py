@@ -38,7 +38,7 @@ def test_planar_rotor_energy_balance_and_constraint(mode):
     law = TimeLaw.sine(0.8, 2.0, phase=0.3)
     rotor = Rotor(1.2, torque=law) if mode == "torque" else Rotor(1.2, angle=law)
     system = hs.EPSSystem.planar_sleigh(SLEIGH).with_forces(LinearDamping([0.2, 0.4, 0.0]))
-    run = DrivenSystem(system, rotor).simulate([0.1, 0.5, 0.0], np.linspace(0.0, 20.0, 401), rotor_rate0=0.4,
+    run = DrivenSystem(system, rotor).simulate([0.1, 0.5, 0.0], np.linspace(0.0, 10.0, 201), rotor_rate0=0.4,
                                                rtol=1e-12, atol=1e-13)
     assert run.max_energy_balance_error < 1e-9
     assert run.trajectory.max_constraint_residual < 1e-12

@@ -131,12 +131,16 @@ class DrivenSleigh:
 
     def body_forces(self, t, omega, v1):
         """``(f_omega, f_1)`` of the losses and external forces at ``xi = (omega, v1, 0)``."""
+        c = self._losses.coefficients if self._losses is not None else np.zeros((3, 3))
+        if not self.forces and isinstance(omega, float) and isinstance(v1, float):
+            return -(c[0, 0] * omega + c[0, 1] * v1), -(c[1, 0] * omega + c[1, 1] * v1)
         omega, v1 = np.asarray(omega, dtype=np.float64), np.asarray(v1, dtype=np.float64)
-        if not self.all_forces:
-            return np.zeros(np.broadcast(omega, v1).shape), np.zeros(np.broadcast(omega, v1).shape)
-        xi = np.stack(np.broadcast_arrays(omega, v1, np.zeros_like(omega)), axis=-1)
-        force = total_force(self.all_forces, t, xi)
-        return force[..., 0], force[..., 1]
+        f_omega, f_1 = -(c[0, 0] * omega + c[0, 1] * v1), -(c[1, 0] * omega + c[1, 1] * v1)
+        if self.forces:
+            xi = np.stack(np.broadcast_arrays(omega, v1, np.zeros_like(omega)), axis=-1)
+            force = total_force(self.forces, t, xi)
+            f_omega, f_1 = f_omega + force[..., 0], f_1 + force[..., 1]
+        return f_omega, f_1
 
     def _force_jacobian(self, t, omega, v1) -> np.ndarray:
         """``d(f_omega, f_1)/d(omega, v1)``: exact for linear forces, central differences for callables."""

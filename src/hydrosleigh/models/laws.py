@@ -8,6 +8,7 @@ the user states; nothing here guesses it.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -68,6 +69,11 @@ class TimeLaw:
         return self._evaluate(self.acceleration, t, "second derivative")
 
     def _evaluate(self, function, t, what):
+        if isinstance(t, float | int) and not isinstance(t, bool):
+            value = float(function(float(t)))
+            if not math.isfinite(value):
+                raise HydrosleighError(f"{self.name}: the {what} is not finite at t = {t:g}")
+            return value
         t = np.asarray(t, dtype=np.float64)
         out = np.broadcast_to(np.asarray(function(t), dtype=np.float64), t.shape)
         if not np.all(np.isfinite(out)):
