@@ -16,6 +16,7 @@ import numpy as np
 
 from .._validate import finite_float
 from ..errors import HydrosleighError
+from ..expression import parse_expression
 
 __all__ = ["TimeLaw", "as_time_law"]
 
@@ -104,6 +105,14 @@ class TimeLaw:
         c = finite_float(value, name)
         return cls(value=lambda t: np.full(np.shape(t), c), rate=lambda t: np.zeros(np.shape(t)),
                    acceleration=lambda t: np.zeros(np.shape(t)), name=name)
+
+    @classmethod
+    def from_expression(cls, text: str, name: str = "input", period: float | None = None) -> TimeLaw:
+        """A law from a safe expression of ``t`` (:mod:`hydrosleigh.expression`), with its derivatives
+        computed symbolically; errors name the field ``name``."""
+        value = parse_expression(text, name)
+        rate = value.derivative()
+        return cls(value=value, rate=rate, acceleration=rate.derivative(), period=period, name=name)
 
     def scaled(self, amplitude: float = 1.0, frequency: float = 1.0) -> TimeLaw:
         """``A u(W t)``: the same law with its amplitude and its frequency multiplied (period divided by ``W``)."""
