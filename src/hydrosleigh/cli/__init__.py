@@ -23,7 +23,8 @@ DESCRIPTION = ("Rigid bodies in an ideal fluid under nonholonomic constraints: t
                "on stderr naming the file and the field), 1 internal error, 130 interrupted.")
 
 # Subcommand modules, in the order of `hydrosleigh --help`.
-COMMANDS = ("simulate", "asymptotics", "figures", "animate", "report", "added-inertia", "sweep", "init")
+COMMANDS = ("simulate", "asymptotics", "figures", "animate", "report", "added-inertia", "sweep", "init",
+            "cycle")
 
 
 class _Parser(argparse.ArgumentParser):

@@ -90,6 +90,10 @@ def run(args) -> int:
     scenario = load(args.scenario, "simulate", SCENARIO_KINDS)
     if scenario.kind == "system":
         return run_system(scenario, args)
+    if scenario.drive is not None:
+        from .cycle import run_driven
+
+        return run_driven(scenario, args)
     trajectory = scenario.trajectory(method=args.method or "exact")
     asymptotics = scenario.asymptotics()
     out = Path(args.out)

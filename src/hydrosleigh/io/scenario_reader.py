@@ -13,6 +13,9 @@ from __future__ import annotations
 from importlib import resources
 from pathlib import Path
 
+import numpy as np
+
+from .drive_reader import read_drive
 from .scenarios import BUILTIN_SOURCE, Scenario, SystemScenario
 from .system_reader import SystemReader
 from .toml_files import parse_toml, read_toml_file
@@ -41,6 +44,10 @@ def scenario_from_mapping(data: dict, source: str = "<scenario>", base_dir=None)
         raise reader.error("integration", "only for a [system] scenario (the sleigh's numeric method uses defaults)")
     sleigh, geometry = reader.sleigh(data)
     initial = reader.initial(data.get("initial"))
+    drive = read_drive(reader, data["drive"], sleigh.inertia) if "drive" in data else None
     times = reader.times(data.get("time"), sleigh, initial)
-    return Scenario(source=source, sleigh=sleigh, geometry=geometry, initial=initial, times=times, data=data)
+    if drive is not None and initial is not None and "time" not in data:
+        times = np.linspace(0.0, 10.0 * (drive.period or 2.0 * np.pi), 1001)  # ten periods of the input
+    return Scenario(source=source, sleigh=sleigh, geometry=geometry, initial=initial, times=times, data=data,
+                    drive=drive)
 

@@ -87,6 +87,7 @@ class Scenario(ScenarioKind):
     initial: Initial | None
     times: np.ndarray | None
     data: dict = field(repr=False)
+    drive: object = None  # a hydrosleigh.io.drive_reader.Drive when the scenario has [drive]
 
     @property
     def kind(self) -> str:
@@ -104,6 +105,10 @@ class Scenario(ScenarioKind):
 
     def trajectory(self, method: str = "exact", **options):
         initial = self.require_initial()
+        if self.drive is not None:
+            with _naming(self.source):
+                return self.drive.sleigh.trajectory(initial.omega, initial.v1, self.times, initial.phi, initial.x,
+                                                    initial.y, rotor_rate0=self.drive.rotor_rate, **options)
         with _naming(self.source):
             return self.sleigh.trajectory(initial.omega, initial.v1, self.times, initial.phi, initial.x,
                                           initial.y, method=method, **options)

@@ -184,6 +184,27 @@ SCENARIO_TABLES: tuple[Table, ...] = (
         Key("atol", NUMBER, "absolute tolerance", 1e-12, "positive"),
         Key("project", BOOLEAN, "project the momentum back onto the constraint after each step", True),
     ), kinds=("system",)),
+    Table("drive", "actuation of a planar sleigh: an internal rotor, its input law, losses and forces "
+          "(the input is amplitude * law(frequency_scale * t))", (
+              Key("rotor_inertia", NUMBER, "axial inertia J_r of the rotor (the [inertia] or geometry holds the "
+                  "rotor locked)", 0.0, "nonnegative"),
+              Key("torque", STRING, "motor torque on the rotor, a safe expression of t such as \"0.5*sin(2*t)\"",
+                  None),
+              Key("angle", STRING, "the rotor's angle relative to the body, an expression of t (instead of torque)",
+                  None),
+              Key("period", NUMBER, "the period of the law as written (needed by the cycle command)", None,
+                  "positive"),
+              Key("frequency", NUMBER, "the law's angular frequency, instead of period (period = 2 pi / frequency)",
+                  None, "positive"),
+              Key("amplitude", NUMBER, "multiplies the law (a sweep axis)", 1.0),
+              Key("frequency_scale", NUMBER, "multiplies the law's frequency: law(frequency_scale * t) (a sweep "
+                  "axis)", 1.0, "positive"),
+              Key("losses", NUMBERS, "linear viscous losses [c_omega, c_v1] (or 3 numbers), non-negative",
+                  (0.0, 0.0)),
+              Key("force", STRING, "external force along the blade E1 at the contact point, an expression of t", None),
+              Key("moment", STRING, "external torque on the body, an expression of t", None),
+              Key("rotor_rate", NUMBER, "the rotor's rate relative to the body at t = 0 (torque input)", 0.0),
+          ), kinds=SLEIGH_KINDS),
     Table("time", "the time grid (sleigh default: the transition, T = A t + tau0 from -12 to 12, 1001 "
           "samples)", (
               Key("start", NUMBER, "first time"),

@@ -25,7 +25,7 @@ from .driven import DrivenSleigh
 from .harmonic import harmonic_balance
 
 __all__ = ["LimitCycle", "CycleBranch", "period_map", "find_limit_cycle", "continue_cycles",
-           "scaled_input", "harmonic_balance"]
+           "scaled_input", "harmonic_balance", "cycle_measures"]
 
 _STRAIGHT = 1e-9  # |rotation per period| below this: the path is a straight line
 
@@ -189,6 +189,14 @@ def _describe(sleigh, state, period, t0, monodromy, iterations, residual, sample
         displacement=(float(d[0]), float(d[1])), rotation=rotation, drift_center=center, drift_radius=radius,
         net_velocity=velocity,
     )
+
+
+def cycle_measures(sleigh: DrivenSleigh) -> dict:
+    """The sweep's measures of the limit cycle: ``mean_speed``, ``mean_turning_rate``, ``cycle_stable`` and
+    ``max_floquet_multiplier`` (the largest modulus)."""
+    cycle = find_limit_cycle(sleigh)
+    return {"mean_speed": cycle.mean_speed, "mean_turning_rate": cycle.mean_turning_rate,
+            "cycle_stable": cycle.stable, "max_floquet_multiplier": float(np.max(np.abs(cycle.floquet_multipliers)))}
 
 
 def scaled_input(sleigh: DrivenSleigh, amplitude: float = 1.0, frequency: float = 1.0) -> DrivenSleigh:

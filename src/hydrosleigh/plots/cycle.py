@@ -7,7 +7,7 @@ import numpy as np
 from ._draw import FUTURE_COLOR, PAST_COLOR, PATH_COLOR, figure_and_axes, new_figure
 from ._files import save_if_asked
 
-__all__ = ["cycle_figure", "mean_speed_figure", "cycle_path"]
+__all__ = ["cycle_figure", "mean_speed_figure", "cycle_path", "driven_run_figure"]
 
 
 def cycle_path(cycle, periods: int = 4) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -77,4 +77,29 @@ def mean_speed_figure(branch, *, harmonic_speeds=None, ax=None, path=None):
     ax.set_xlabel(f"input {branch.parameter} (multiple of the law's)")
     ax.set_ylabel("mean speed <v1>")
     ax.legend(fontsize=8)
+    return save_if_asked(figure, path)
+
+
+def driven_run_figure(run, *, path=None):
+    """A driven motion (:class:`~hydrosleigh.models.rotor.DrivenRun`): the path of the blade point, the
+    velocities, and the energy account (energy, work of the inputs, dissipated energy) against time."""
+    figure, axes = new_figure(1, 3, figsize=(14.0, 4.4))
+    plane, series, energy = axes[0]
+    traj = run.trajectory
+    plane.plot(traj.x, traj.y, color=PATH_COLOR, gid="driven-path")
+    plane.plot(traj.x[0], traj.y[0], marker="o", color=FUTURE_COLOR, linestyle="none")
+    plane.set_aspect("equal", adjustable="datalim")
+    plane.set_xlabel("x")
+    plane.set_ylabel("y")
+    plane.set_title("path of the blade point", fontsize=9)
+    series.plot(traj.t, traj.omega, color=PATH_COLOR, label="omega")
+    series.plot(traj.t, traj.v1, color=FUTURE_COLOR, label="v1")
+    series.set_xlabel("t")
+    series.legend(fontsize=8)
+    energy.plot(traj.t, traj.energy - traj.energy[0], color=PATH_COLOR, label="H(t) - H(0)")
+    energy.plot(traj.t, run.work, color=FUTURE_COLOR, linestyle="--", label="work of the inputs")
+    energy.plot(traj.t, -run.dissipated, color=PAST_COLOR, linestyle=":", label="minus the dissipated energy")
+    energy.set_xlabel("t")
+    energy.set_title(f"energy balance (error {run.max_energy_balance_error:.1e})", fontsize=9)
+    energy.legend(fontsize=8)
     return save_if_asked(figure, path)

@@ -11,11 +11,13 @@ from .. import batch
 from ..errors import HydrosleighError
 from ..io import scenario_from_mapping
 from ..io.schema import SLEIGH_KINDS
+from ..models.cycles import cycle_measures
 from .spec import case_mapping
 
 __all__ = ["MEASURES", "evaluate_chunk"]
 
 MEASURES = ("max_distance", "settle_time")
+DRIVE_MEASURES = ("mean_speed", "mean_turning_rate", "cycle_stable", "max_floquet_multiplier")
 
 
 def evaluate_chunk(task: dict) -> list[dict]:
@@ -34,7 +36,23 @@ def evaluate_chunk(task: dict) -> list[dict]:
         rows.append(row)
         scenarios.append(scenario)
     _fill_results(rows, scenarios, task["settle_tolerance"], task["with_initial"])
+    if "drive" in task["base"]:
+        _drive_measures(rows, scenarios)
     return rows
+
+
+def _drive_measures(rows: list[dict], scenarios: list) -> None:
+    """The limit cycle of each driven case (:func:`hydrosleigh.models.cycles.cycle_measures`)."""
+    for row, scenario in zip(rows, scenarios, strict=True):
+        values = dict.fromkeys(DRIVE_MEASURES, math.nan)
+        if scenario is not None and scenario.drive is not None:
+            try:
+                values = cycle_measures(scenario.drive.sleigh)
+            except HydrosleighError as exc:
+                row["error"] = (row["error"] + "; " if row["error"] else "") + " ".join(str(exc).split())
+        error = row.pop("error")
+        row.update(values)
+        row["error"] = error
 
 
 def _parameter_columns(parameters, values) -> dict:
