@@ -25,8 +25,12 @@ KINDS = {
                    "[0,0,0,2,0,0],[0.2,0,0,0,3,0],[0,0,0,0,0,4]]\n"
                    "constraints = [[0,0,0,0,0,1]]\n[initial]\nvelocity = [0.1, 0.2, 0.3, 1.0, 0.5, 0.0]\n" + TIME,
                    '"time.stop" = { values = [5.0, 6.0] }'),
+    "driven": ("[inertia]\nJ = 0.65\nL1 = 0.5\nL2 = 0.0\nM = 1.0\nN = 1.0\nZ = 0.0\n[drive]\nrotor_inertia = 0.1\n"
+               'torque = "sin(2*t)"\nfrequency = 2.0\nlosses = [0.2, 0.5]\n' + SLEIGH_INITIAL + TIME,
+               '"drive.amplitude" = { values = [1.0, 1.5] }'),
 }
 SLEIGH = ("geometry", "inertia")
+FREE = {kind: 0 if kind in SLEIGH else 2 for kind in KINDS}  # the free sleigh: a [drive] is refused
 
 
 def _arguments(command: str, scenario, tmp_path, parameters: str) -> list[str]:
@@ -48,6 +52,8 @@ def _arguments(command: str, scenario, tmp_path, parameters: str) -> list[str]:
         return ["sweep", str(sweep), "--out", str(tmp_path / "table.csv"), "--workers", "1", "--no-progress"]
     if command == "init":  # writes templates: takes a kind, not a scenario
         return ["init", str(scenario)]
+    if command == "cycle":
+        return ["cycle", str(scenario), "--out", str(out), "--no-plot", "--harmonics", "1"]
     if command == "figures":  # the paper's figures: no scenario argument at all
         return ["figures", str(scenario), "--out", str(out)]
     raise AssertionError(f"add the command {command!r} to this test: which scenario kinds does it take?")
@@ -56,10 +62,11 @@ def _arguments(command: str, scenario, tmp_path, parameters: str) -> list[str]:
 # what each command does with each kind: 0 runs, 2 refuses with one line
 EXPECTED = {
     "simulate": dict.fromkeys(KINDS, 0),
-    "asymptotics": {kind: 0 if kind in SLEIGH else 2 for kind in KINDS},
-    "animate": {kind: 0 if kind in SLEIGH else 2 for kind in KINDS},
-    "report": {kind: 0 if kind in SLEIGH else 2 for kind in KINDS},
-    "sweep": {kind: 0 if kind in SLEIGH else 2 for kind in KINDS},
+    "asymptotics": FREE,
+    "animate": FREE,
+    "report": FREE,
+    "sweep": {kind: 0 if kind in (*SLEIGH, "driven") else 2 for kind in KINDS},
+    "cycle": {kind: 0 if kind == "driven" else 2 for kind in KINDS},
     "added-inertia": dict.fromkeys(KINDS, 2),
     "figures": dict.fromkeys(KINDS, 2),
     "init": dict.fromkeys(KINDS, 2),

@@ -115,3 +115,4 @@ def test_sweep_over_input_amplitude_and_frequency(tmp_path):
                                               torque=law, damping=[0.2, 0.5]))
         assert abs(float(row["mean_speed"]) - cycle.mean_speed) < 1e-9
         assert row["cycle_stable"] in (True, "True", 1)
+

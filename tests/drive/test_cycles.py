@@ -146,3 +146,12 @@ def test_cycle_figures(cycles, tmp_path):
     branch = continue_cycles(_classical(), "amplitude", [1.0], tol=1e-10)
     mean_speed_figure(branch, path=tmp_path / "speed.png")
     assert (tmp_path / "speed.png").stat().st_size > 1000
+
+
+def test_without_blade_coupling_the_sleigh_cannot_swim():
+    # L1 = Z = 0: the first balance law gives c_1 <v1> = 0 whatever the torque
+    inertia = hs.PlanarInertia(J=2.0, L1=0.0, L2=0.4, M=3.0, N=4.0, Z=0.0)
+    sleigh = DrivenSleigh(inertia, rotor_inertia=0.5, torque=TimeLaw.sine(1.0, 1.3), damping=[0.3, 0.6])
+    cycle = find_limit_cycle(sleigh)
+    assert abs(cycle.mean_speed) < 1e-12 and cycle.stable
+    assert max(abs(r) for r in cycle.balance.values()) < 1e-10

@@ -8,15 +8,19 @@ import math
 import numpy as np
 
 from .._format import fmt  # noqa: F401 - the subcommands format numbers through _common
+from ..errors import ScenarioError
 from ..io import load_scenario
 from ..io.schema import SCENARIO_KINDS, SLEIGH_KINDS  # noqa: F401 - the kinds commands take
 
 
-def load(path, command: str, kinds):
+def load(path, command: str, kinds, *, driven: bool = False):
     """The scenario at ``path`` (the built-in example for ``None``), refused with exit 2 unless it is of one
-    of the scenario ``kinds`` the command takes."""
+    of the scenario ``kinds`` the command takes (and, unless ``driven``, has no ``[drive]`` table)."""
     scenario = load_scenario(path)
     scenario.require(command, kinds)
+    if not driven and getattr(scenario, "drive", None) is not None:
+        raise ScenarioError(f"{command} takes a sleigh without [drive] (it describes the free sleigh); a driven "
+                            "scenario runs with simulate or cycle", source=scenario.source, field="drive")
     return scenario
 
 

@@ -6,13 +6,13 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..errors import HydrosleighError, ScenarioError
-from ..io import load_scenario
 from ..io.atomic import atomic_write_text
 from ..io.tables import trajectory_csv
 from ..models.cycles import continue_cycles, find_limit_cycle, harmonic_balance, scaled_input
-from ._common import dumps, fmt
+from ._common import SLEIGH_KINDS, dumps, fmt, load
 
 __all__ = ["register", "run", "run_driven"]
+
 
 
 def register(subparsers) -> None:
@@ -36,13 +36,15 @@ def register(subparsers) -> None:
 
 def _driven(scenario):
     if getattr(scenario, "drive", None) is None:
-        raise ScenarioError("missing: the cycle command needs a [drive] table", source=scenario.source, field="drive")
+        raise ScenarioError("missing: cycle takes a sleigh scenario with a [drive] table", source=scenario.source,
+                            field="drive")
     drive = scenario.drive
     if drive.sleigh.torque is None and drive.sleigh.angle is None:
-        raise ScenarioError("the cycle command needs a periodic input (drive.torque or drive.angle)",
+        raise ScenarioError("cycle takes a periodic input (drive.torque or drive.angle)",
                             source=scenario.source, field="drive.torque")
     if drive.period is None:
-        raise ScenarioError("the input is not periodic: state drive.period or drive.frequency",
+        raise ScenarioError("the input is not periodic (cycle takes a periodic input): state drive.period or "
+                            "drive.frequency",
                             source=scenario.source, field="drive.period")
     return drive.sleigh
 
@@ -60,7 +62,7 @@ def _values(text: str) -> list[float]:
 def run(args) -> int:
     if args.harmonics < 1 or args.periods < 1:
         raise HydrosleighError("--harmonics and --periods must be positive integers")
-    scenario = load_scenario(args.scenario)
+    scenario = load(args.scenario, "cycle", SLEIGH_KINDS, driven=True)
     sleigh = _driven(scenario)
     guess = (scenario.initial.omega, scenario.initial.v1) if scenario.initial is not None else None
     try:

@@ -87,7 +87,7 @@ def circulation_lines(a) -> str:
 
 
 def run(args) -> int:
-    scenario = load(args.scenario, "simulate", SCENARIO_KINDS)
+    scenario = load(args.scenario, "simulate", SCENARIO_KINDS, driven=True)
     if scenario.kind == "system":
         return run_system(scenario, args)
     if scenario.drive is not None:
