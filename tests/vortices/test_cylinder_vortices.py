@@ -208,3 +208,34 @@ def test_batch_over_placements_equals_single_runs_and_names_a_failing_case():
         np.testing.assert_array_equal(run.vortices, single.vortices)
     with pytest.raises(VortexError, match=r"placements\[1\]: vortex\[0\]"):
         simulate_placements(BLADED, [SEVERAL[:1], [((-0.9, -0.2), 1.0)]], t, omega0=0.2, v10=0.5)
+
+
+def test_complex_potential_satisfies_the_moving_boundary_condition_and_gives_the_vortex_velocity():
+    """On the circle the stream function equals that of the rigid translation, Im(conj(V) z) + const
+    (no flow through the moving boundary: the circle theorem and the images), to 1e-12; and a vortex moves
+    with the flow of w less its own term, by a finite difference of w (1e-7)."""
+    Z, V = 0.3 - 0.2j, 0.7 + 0.4j
+    z = np.array([2.5 + 0.5j, -1.0 + 2.2j])
+    gammas, gamma0, a = np.array([1.1, -0.6]), 0.4, 1.0
+    circle = Z + a * np.exp(1j * np.linspace(0.0, 2 * np.pi, 50, endpoint=False))
+    # branch cuts of the logarithms do not change the imaginary part's derivative along the circle;
+    # compare the real stream function of each term with log moduli instead
+    w = kernel.complex_potential(circle, Z, V, z, a, gamma0, gammas)
+    stream = np.imag(-a * a * V / (circle - Z)) - (gamma0 / (2 * np.pi)) * np.log(np.abs(circle - Z))
+    for position, gamma in zip(z, gammas, strict=True):
+        image = Z + a * a / np.conj(position - Z)
+        stream = stream - gamma / (2 * np.pi) * (np.log(np.abs(circle - position)) - np.log(np.abs(circle - image))
+                                                 + np.log(np.abs(circle - Z)))
+    np.testing.assert_allclose(np.imag(w) - np.imag(w[0]), stream - stream[0], atol=1e-12)  # same function
+    rigid = np.imag(np.conj(V) * circle)
+    assert np.ptp(stream - rigid) < 1e-12
+    # vortex 0 moves with d/dz [w - Gamma_0/(2 pi i) log(z - z_0)] at z_0
+    h = 1e-6
+
+    def regular(point):
+        return (kernel.complex_potential(point, Z, V, z, a, gamma0, gammas)
+                - gammas[0] / (2j * np.pi) * np.log(point - z[0]))
+
+    derivative = (regular(z[0] + h) - regular(z[0] - h)) / (2 * h)
+    velocity = kernel.vortex_velocities(Z, V, z, a, gamma0, gammas)[0]
+    assert abs(np.conj(derivative) - velocity) < 1e-7

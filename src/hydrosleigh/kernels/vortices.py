@@ -57,6 +57,7 @@ import numpy as np
 
 __all__ = [
     "unpack",
+    "complex_potential",
     "vortex_velocities",
     "fluid_force",
     "cylinder_vortex_field",
@@ -84,6 +85,18 @@ def _pair_sum(values_over_pairs: np.ndarray) -> np.ndarray:
     out = values_over_pairs.copy()
     np.fill_diagonal(out, 0.0)
     return out.sum(axis=1)
+
+
+def complex_potential(points, Z, V, z, radius, gamma0, gammas) -> np.ndarray:
+    """``w`` of the module docstring at ``points`` (complex, outside the body); its imaginary part is the
+    stream function, whose level lines are the streamlines of the flow at that instant."""
+    points = np.asarray(points, dtype=complex)
+    zeta = points - Z
+    images = Z + radius * radius / np.conj(z - Z)
+    w = -radius * radius * V / zeta + gamma0 * _C * np.log(zeta)
+    for position, image, gamma in zip(z, images, gammas, strict=True):
+        w = w + gamma * _C * (np.log(points - position) - np.log(points - image) + np.log(zeta))
+    return w
 
 
 def vortex_velocities(Z, V, z, radius, gamma0, gammas) -> np.ndarray:

@@ -1,0 +1,107 @@
+"""Pictures of a body among point vortices: the body, its blade and trail, the vortex tracks, and the
+streamlines of the flow (level lines of the stream function ``Im w``, :func:`hydrosleigh.kernels.vortices.complex_potential`)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..io.atomic import atomic_path
+from ..kernels import vortices as kernel
+from ._draw import new_figure
+from ._files import save_if_asked
+
+__all__ = ["vortex_figure", "animate_vortices"]
+
+POSITIVE, NEGATIVE, BODY, TRAIL = "#c0392b", "#2c6fbb", "#555555", "#222222"
+
+
+def _contact_points(body, run):
+    if run.phi is None:
+        return None
+    p = complex(*body.contact_point)
+    points = run.center[:, 0] + 1j * run.center[:, 1] + p * np.exp(1j * run.phi)
+    return points
+
+
+def _limits(body, run, margin):
+    xs = np.concatenate([run.center[:, 0], run.vortices[..., 0].ravel()])
+    ys = np.concatenate([run.center[:, 1], run.vortices[..., 1].ravel()])
+    pad = margin * body.radius
+    return (xs.min() - pad, xs.max() + pad), (ys.min() - pad, ys.max() + pad)
+
+
+def _stream_function(body, run, index, strengths, xlim, ylim, resolution=160):
+    x, y = np.meshgrid(np.linspace(*xlim, resolution), np.linspace(*ylim, resolution))
+    points = x + 1j * y
+    Z = complex(*run.center[index])
+    V = complex(*run.velocity[index])
+    z = run.vortices[index, :, 0] + 1j * run.vortices[index, :, 1]
+    psi = np.imag(kernel.complex_potential(points, Z, V, z, body.radius, body.circulation, strengths))
+    psi[np.abs(points - Z) <= body.radius] = np.nan
+    return x, y, psi
+
+
+def _draw_frame(ax, body, run, strengths, index, xlim, ylim, streamlines: bool):
+    artists = []
+    if streamlines:
+        x, y, psi = _stream_function(body, run, index, strengths, xlim, ylim)
+        finite = psi[np.isfinite(psi)]
+        levels = np.quantile(finite, np.linspace(0.02, 0.98, 28)) if finite.size else 10
+        artists.append(ax.contour(x, y, psi, levels=np.unique(levels), colors="#9aa7b0", linewidths=0.5))
+    centre = run.center[index]
+    artists.append(ax.add_patch(_circle(centre, body.radius)))
+    contact = _contact_points(body, run)
+    if contact is not None:
+        artists.append(ax.plot(contact.real[:index + 1], contact.imag[:index + 1], color=TRAIL, linewidth=1.2,
+                               gid="trail")[0])
+        heading = np.exp(1j * run.phi[index])
+        blade = contact[index] + 0.5 * body.radius * heading * np.array([-1.0, 1.0])
+        artists.append(ax.plot(blade.real, blade.imag, color="k", linewidth=2.5, gid="blade")[0])
+    for k, strength in enumerate(strengths):
+        colour = POSITIVE if strength > 0 else NEGATIVE
+        track = run.vortices[:index + 1, k]
+        artists.append(ax.plot(track[:, 0], track[:, 1], color=colour, linewidth=0.8, alpha=0.7, gid=f"track{k}")[0])
+        artists.append(ax.plot(*run.vortices[index, k], marker="o", color=colour, markersize=6, gid=f"vortex{k}")[0])
+    return artists
+
+
+def _circle(centre, radius):
+    from matplotlib.patches import Circle
+
+    return Circle(tuple(centre), radius, facecolor="#d9d9d9", edgecolor=BODY, linewidth=1.2, zorder=3, gid="body")
+
+
+def vortex_figure(body, run, strengths, *, index: int = -1, streamlines: bool = True, path=None, size: float = 6.0):
+    """The state at sample ``index`` of ``run`` (a :class:`~hydrosleigh.models.vortices.VortexRun` of
+    ``body``) with the tracks up to it; red vortices turn counterclockwise, blue clockwise."""
+    strengths = np.asarray(strengths, dtype=np.float64)
+    index = index % run.t.size
+    figure, axes = new_figure(figsize=(size, size))
+    ax = axes[0, 0]
+    xlim, ylim = _limits(body, run, 2.5)
+    _draw_frame(ax, body, run, strengths, index, xlim, ylim, streamlines)
+    ax.set(xlim=xlim, ylim=ylim, aspect="equal", xlabel="x", ylabel="y",
+           title=f"body and {strengths.size} vortices at t = {run.t[index]:.3g}")
+    return save_if_asked(figure, path)
+
+
+def animate_vortices(body, run, strengths, path, *, fps: float = 15.0, frames: int = 80,
+                     streamlines: bool = True) -> None:
+    """Write a GIF of ``run`` to ``path`` atomically (``frames`` evenly spaced samples)."""
+    from matplotlib import animation
+
+    strengths = np.asarray(strengths, dtype=np.float64)
+    figure, axes = new_figure(figsize=(4.5, 4.5))
+    ax = axes[0, 0]
+    xlim, ylim = _limits(body, run, 2.5)
+    indices = np.unique(np.linspace(0, run.t.size - 1, min(frames, run.t.size)).astype(int))
+
+    def draw(i):
+        ax.clear()
+        _draw_frame(ax, body, run, strengths, int(i), xlim, ylim, streamlines)
+        ax.set(xlim=xlim, ylim=ylim, aspect="equal", xlabel="x", ylabel="y", title=f"t = {run.t[int(i)]:.3g}")
+        return []
+
+    movie = animation.FuncAnimation(figure, draw, frames=indices, blit=False)
+    with atomic_path(path) as temporary:
+        movie.save(temporary, writer=animation.PillowWriter(fps=fps))
