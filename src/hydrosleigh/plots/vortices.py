@@ -1,5 +1,6 @@
 """Pictures of a body among point vortices: the body, its blade and trail, the vortex tracks, and the
-streamlines of the flow (level lines of the stream function ``Im w``, :func:`hydrosleigh.kernels.vortices.complex_potential`)."""
+streamlines of the flow (level lines of the stream function ``Im w`` of
+:func:`hydrosleigh.kernels.vortices.complex_potential`)."""
 
 from __future__ import annotations
 
