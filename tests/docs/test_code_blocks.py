@@ -8,7 +8,8 @@ import pytest
 from _blocks import ROOT, code_blocks, run_blocks
 
 PAGES = sorted(p for p in (ROOT / "docs").rglob("*") if p.suffix in (".md", ".rst")
-               and "_build" not in p.parts and "generated" not in p.parts and "gallery" not in p.parts)
+               and not {"_build", "api", "auto_gallery"} & set(p.parts))
+PYTHON_PAGES = [p for p in PAGES if code_blocks(p, "python")]
 
 
 @pytest.fixture
@@ -38,12 +39,14 @@ def test_readme_library_example_defines_what_it_uses(at_root):
     assert namespace["run"].max_constraint_residual < 1e-10
 
 
-@pytest.mark.parametrize("page", PAGES, ids=lambda p: str(p.relative_to(ROOT)))
+def test_the_guides_have_code_that_runs():
+    names = {p.name for p in PYTHON_PAGES}
+    assert {"getting_started.rst", "planar_sleigh.rst", "added_inertia.rst", "eps_3d.rst", "sweeps.rst"} <= names
+
+
+@pytest.mark.parametrize("page", PYTHON_PAGES, ids=lambda p: str(p.relative_to(ROOT)))
 def test_documentation_python_blocks_run(page, at_root):
-    blocks = [b for b in code_blocks(page, "python") if not _needs_missing_extra(b)]
-    if not blocks:
-        pytest.skip(f"{page.name} has no Python block")
-    run_blocks(blocks)
+    run_blocks([b for b in code_blocks(page, "python") if not _needs_missing_extra(b)])
 
 
 @pytest.mark.parametrize("page", [ROOT / "README.md", *PAGES], ids=lambda p: str(p.relative_to(ROOT)))

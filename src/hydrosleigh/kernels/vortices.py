@@ -144,8 +144,8 @@ def bladed_field(y, radius, total_mass, density, gamma0, gammas, body_inertia, p
     (a circle feels no fluid torque about its centre) give
 
     .. math::
-        \\dot u = \frac{F\\cdot E_1}{m_t} - p_1\\omega^2, \\qquad
-        \\dot\\omega = \frac{p_1 (m_t u \\omega - F\\cdot E_2)}{I + m_t p_1^2},
+        \\dot u = \\frac{F\\cdot E_1}{m_t} - p_1\\omega^2, \\qquad
+        \\dot\\omega = \\frac{p_1 (m_t u \\omega - F\\cdot E_2)}{I + m_t p_1^2},
 
     with ``F`` the :func:`fluid_force`. Without vortices and circulation this is the classical sleigh
     (``Z = 0``) with the total inertia of the body plus its added mass about P.
