@@ -9,13 +9,16 @@ stderr naming the file and the field), 1 internal error, 130 interrupted.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import importlib
 import os
+import signal
 import sys
+import threading
 
 from ..errors import HydrosleighError, OptionalDependencyError
 
-__all__ = ["COMMANDS", "build_parser", "main", "run"]
+__all__ = ["COMMANDS", "DESCRIPTION", "Terminated", "build_parser", "main", "run"]
 
 DESCRIPTION = ("Rigid bodies in an ideal fluid under nonholonomic constraints: the hydrodynamic Chaplygin "
                "sleigh of Fedorov and Garcia-Naranjo, the Euler-Poincare-Suslov equations on se(2)* and se(3)*, "
@@ -45,10 +48,37 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, handled like Ctrl-C: the work stops, outputs stay whole, one line on stderr."""
+
+
+def _terminate(signum, frame):
+    raise Terminated
+
+
+@contextlib.contextmanager
+def _sigterm_as_interrupt():
+    """While a command runs in the main thread, SIGTERM raises :class:`Terminated` (as Ctrl-C raises
+    KeyboardInterrupt), so that the same clean-up runs; the previous handler is restored afterwards."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGTERM, _terminate)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the console script; returns the exit code."""
     parser = build_parser()
     args = parser.parse_args(argv)
+    with _sigterm_as_interrupt():
+        return _run(args)
+
+
+def _run(args) -> int:
     try:
         return int(args.handler(args) or 0)
     except (HydrosleighError, OptionalDependencyError) as exc:
@@ -63,6 +93,9 @@ def main(argv: list[str] | None = None) -> int:
     except PermissionError as exc:
         print(f"hydrosleigh: error: {exc.filename}: permission denied", file=sys.stderr)
         return 2
+    except Terminated:
+        print("hydrosleigh: terminated (SIGTERM)", file=sys.stderr)
+        return 128 + signal.SIGTERM
     except KeyboardInterrupt:
         print("hydrosleigh: interrupted", file=sys.stderr)
         return 130

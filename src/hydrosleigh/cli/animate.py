@@ -2,9 +2,8 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 from ..errors import HydrosleighError
+from ..io.atomic import check_output_file
 from ._common import SLEIGH_KINDS, load
 
 __all__ = ["register", "run"]
@@ -30,11 +29,9 @@ def run(args) -> int:
     for name in ("fps", "dpi"):
         if not getattr(args, name) > 0:
             raise HydrosleighError(f"--{name} must be positive, got {getattr(args, name)}")
+    output = check_output_file(args.output, "-o")
     scenario = load(args.scenario, "animate", SLEIGH_KINDS)
     trajectory = scenario.trajectory()
-    output = Path(args.output)
-    if output.is_dir():
-        raise HydrosleighError(f"-o {output}: is a directory, expected a file")
     animate(trajectory, scenario.asymptotics(), scenario.geometry, output, frames=args.frames, fps=args.fps,
             dpi=args.dpi)
     print(f"hydrosleigh animate: {scenario.source}: wrote {output} ({min(args.frames, trajectory.t.size)} frames)")

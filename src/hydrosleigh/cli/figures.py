@@ -2,9 +2,7 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
-from ..errors import HydrosleighError
+from ..io.atomic import check_output_directory
 
 __all__ = ["register", "run"]
 
@@ -23,9 +21,7 @@ def register(subparsers) -> None:
 def run(args) -> int:
     from ..plots import write_paper_figures
 
-    out = Path(args.out)
-    if out.exists() and not out.is_dir():
-        raise HydrosleighError(f"--out {out}: exists and is not a directory")
+    out = check_output_directory(args.out, "--out")
     out.mkdir(parents=True, exist_ok=True)
     figures = write_paper_figures(out, args.format)
     print(f"hydrosleigh figures: wrote {len(figures)} figures and captions.txt to {out}")

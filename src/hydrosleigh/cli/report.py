@@ -2,9 +2,7 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
-from ..errors import HydrosleighError
+from ..io.atomic import check_output_file
 from ._common import SLEIGH_KINDS, load
 
 __all__ = ["register", "run"]
@@ -25,10 +23,8 @@ def register(subparsers) -> None:
 def run(args) -> int:
     from ..report import write_report
 
+    output = check_output_file(args.output, "-o")
     scenario = load(args.scenario, "report", SLEIGH_KINDS)
-    output = Path(args.output)
-    if output.is_dir():
-        raise HydrosleighError(f"-o {output}: is a directory, expected a file")
     write_report(output, scenario.sleigh, scenario.initial, scenario.times, scenario.geometry,
                  source=scenario.source)
     print(f"hydrosleigh report: {scenario.source}: wrote {output} ({output.stat().st_size} bytes)")

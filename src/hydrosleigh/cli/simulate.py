@@ -6,7 +6,7 @@ from pathlib import Path
 
 from .._citation import REFERENCE
 from ..errors import HydrosleighError
-from ..io.atomic import atomic_write_text
+from ..io.atomic import atomic_write_files, check_output_directory
 from ..io.tables import system_csv, trajectory_csv
 from ._common import SCENARIO_KINDS, dumps, fmt, load
 
@@ -87,40 +87,40 @@ def circulation_lines(a) -> str:
 
 
 def run(args) -> int:
+    out = check_output_directory(args.out, "--out")
     scenario = load(args.scenario, "simulate", SCENARIO_KINDS, driven=True)
     if scenario.kind == "system":
-        return run_system(scenario, args)
+        return run_system(scenario, args, out)
     if scenario.drive is not None:
         from .cycle import run_driven
 
         return run_driven(scenario, args)
     trajectory = scenario.trajectory(method=args.method or "exact")
     asymptotics = scenario.asymptotics()
-    out = Path(args.out)
-    atomic_write_text(out / "trajectory.csv", trajectory_csv(trajectory))
-    atomic_write_text(out / "summary.json", dumps(summary(scenario, trajectory, asymptotics)))
-    written = ["trajectory.csv", "summary.json"]
+    files = {"trajectory.csv": trajectory_csv(trajectory).encode(),
+             "summary.json": dumps(summary(scenario, trajectory, asymptotics)).encode()}
     if not args.no_plot:
-        written += write_picture(trajectory, asymptotics, scenario.geometry, out)
+        files["trajectory.png"] = picture(trajectory, asymptotics, scenario.geometry)
+    atomic_write_files(out, files)  # all of them or none
     print(describe(scenario, trajectory, asymptotics))
-    print(f"  wrote {', '.join(str(out / name) for name in written)}")
+    print(f"  wrote {', '.join(str(out / name) for name in files)}")
     return 0
 
 
-def write_picture(trajectory, asymptotics, geometry, out: Path) -> list[str]:
-    from ..plots import save_trajectory_png  # matplotlib is imported only when a picture is asked for
+def picture(trajectory, asymptotics, geometry) -> bytes:
+    """The PNG of the path (matplotlib is imported only when a picture is asked for)."""
+    from ..plots import path_figure
+    from ..plots._files import figure_bytes
 
-    save_trajectory_png(trajectory, asymptotics, out / "trajectory.png", geometry=geometry)
-    return ["trajectory.png"]
+    return figure_bytes(path_figure(trajectory, asymptotics, geometry), "png", dpi=120)
 
 
-def run_system(scenario, args) -> int:
+def run_system(scenario, args, out: Path) -> int:
     if args.method == "exact":
         raise HydrosleighError(f"{scenario.source}: --method exact: a [system] scenario is integrated numerically")
     trajectory = scenario.trajectory()
     system = scenario.system
-    out = Path(args.out)
-    atomic_write_text(out / "trajectory.csv", system_csv(trajectory, system.algebra.name))
+    table = system_csv(trajectory, system.algebra.name)
     data = {
         "source": scenario.source,
         "algebra": system.algebra.name,
@@ -132,7 +132,7 @@ def run_system(scenario, args) -> int:
         "constraint_drift": trajectory.max_constraint_residual,
         "invariant_measure": _measure(system),
     }
-    atomic_write_text(out / "summary.json", dumps(data))
+    atomic_write_files(out, {"trajectory.csv": table.encode(), "summary.json": dumps(data).encode()})
     print(f"hydrosleigh simulate: {scenario.source} ({system.algebra.name}, {len(system.constraints)} constraint(s), "
           f"{trajectory.method}, {trajectory.t.size} samples)")
     print(f"  energy {fmt(data['energy'])}, relative drift {data['energy_drift']:.2e}, "

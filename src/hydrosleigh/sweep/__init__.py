@@ -48,13 +48,19 @@ Chunks and resuming
 Each finished chunk is written atomically (temporary file, then ``os.replace``) to ``OUT.parts/``, next to
 a manifest with a fingerprint of the sweep. Rerunning an interrupted sweep computes only the missing
 chunks; the output is assembled from the chunk files in case order, so no row is lost or duplicated.
-A parts directory of a different sweep is an error, never mixed in. After assembly the parts are removed.
+A parts directory of a different sweep is an error, never mixed in, and so is a folder without a valid
+manifest (the parts folder is created with its manifest in one rename), a corrupt manifest, and a chunk
+whose rows are not exactly its cases. One sweep at a time writes an output: a second one started on the
+same ``--out`` while the first runs is refused (a lock the kernel releases when a process dies, so a
+killed sweep can always be resumed). After assembly the parts are removed.
 
 Execution
 ---------
 Local processes by default (``concurrent.futures.ProcessPoolExecutor``, ``workers`` of them; one worker
 runs in-process), or an existing Dask cluster (``scheduler="tcp://host:8786"``, the optional extra
-``[distributed]``). A tqdm progress bar is shown when tqdm is installed.
+``[distributed]``). A tqdm progress bar is shown when tqdm is installed. The output path and the connection
+to the scheduler are checked before any case is computed; local workers exit as soon as the main process
+ends (an error, Ctrl-C, SIGTERM, or SIGKILL).
 
 The keys of the sweep file are those of :data:`hydrosleigh.io.schema.SWEEP_TABLES`. The package's modules:
 :mod:`.spec` (the cases), :mod:`.measures` (one chunk's rows), :mod:`.store` (chunk files and manifest),
