@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from hydrosleigh.errors import ScenarioError, ShapeError
-from hydrosleigh.io import shape_from_mapping
+from hydrosleigh.io import read_mesh, shape_from_mapping
 from hydrosleigh.shapes import (
     Circle,
     Ellipse,
@@ -177,15 +177,15 @@ def test_mesh_files(tmp_path):
     obj = [f"v {x} {y} {z}" for x, y, z in points] + [f"f {' '.join(str(i + 1) for i in f)}" for f in CUBE_FACES]
     (tmp_path / "cube.obj").write_text("\n".join(obj))
     for name in ("cube.stl", "cube_binary.stl", "cube.obj"):
-        mesh = Mesh.from_file(tmp_path / name)
+        mesh = read_mesh(tmp_path / name)
         assert mesh.volume == pytest.approx(8.0, rel=1e-6)  # tolerance: float32 in binary STL
         assert mesh.vertices.shape == (8, 3)
     (tmp_path / "cube.ply").write_text("ply")
     with pytest.raises(ShapeError, match="unknown mesh format"):
-        Mesh.from_file(tmp_path / "cube.ply")
+        read_mesh(tmp_path / "cube.ply")
     (tmp_path / "open.obj").write_text("\n".join(obj[:-1]))
     with pytest.raises(ShapeError, match="closed"):
-        Mesh.from_file(tmp_path / "open.obj")
+        read_mesh(tmp_path / "open.obj")
 
 
 def test_ellipsoid_mesh_is_closed_and_close_in_volume():

@@ -171,10 +171,3 @@ class Mesh:
     @property
     def volume(self) -> float:
         return abs(_signed_volume(self.vertices, self.faces))
-
-    @classmethod
-    def from_file(cls, path) -> Mesh:
-        """Read an STL (ASCII or binary) or Wavefront OBJ file: :func:`hydrosleigh.io.read_mesh`."""
-        from ..io.mesh_files import read_mesh
-
-        return read_mesh(path)

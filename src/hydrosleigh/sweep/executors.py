@@ -35,17 +35,21 @@ def executor(sweep: Sweep, workers: int | None = None, scheduler: str | None = N
     return InProcess(sweep) if workers == 1 else LocalPool(sweep, workers)
 
 
-class InProcess:
-    """Chunks computed one after the other in this process."""
-
-    def __init__(self, sweep: Sweep):
-        self.sweep = sweep
+class _Executor:
+    """An executor that needs nothing set up before the work."""
 
     def __enter__(self):
         return self
 
     def __exit__(self, *exc_info):
         return None
+
+
+class InProcess(_Executor):
+    """Chunks computed one after the other in this process."""
+
+    def __init__(self, sweep: Sweep):
+        self.sweep = sweep
 
     def run(self, pending: list[int]):
         """Yield ``(chunk index, rows)`` as chunks finish."""
@@ -73,18 +77,12 @@ def _watch(lifeline) -> None:
     threading.Thread(target=watch, name="hydrosleigh-lifeline", daemon=True).start()
 
 
-class LocalPool:
+class LocalPool(_Executor):
     """Chunks computed by local worker processes (``forkserver``), a few chunks in flight per worker."""
 
     def __init__(self, sweep: Sweep, workers: int):
         self.sweep = sweep
         self.workers = workers
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc_info):
-        return None
 
     def run(self, pending: list[int]):
         if not pending:
