@@ -179,10 +179,11 @@ SCENARIO_TABLES: tuple[Table, ...] = (
         Key("constraints", COVECTORS, "constraint covectors nu, each meaning <nu, xi> = 0", ()),
     ), kinds=("system",)),
     Table("integration", "the numerical integrator of a [system] scenario", (
-        Key("method", STRING, "SciPy solver name", "DOP853"),
-        Key("rtol", NUMBER, "relative tolerance", 1e-10, "positive"),
-        Key("atol", NUMBER, "absolute tolerance", 1e-12, "positive"),
-        Key("project", BOOLEAN, "project the momentum back onto the constraint after each step", True),
+        Key("method", STRING, "SciPy solver name (default: the integrator's, DOP853)", None),
+        Key("rtol", NUMBER, "relative tolerance (default: the integrator's)", None, "positive"),
+        Key("atol", NUMBER, "absolute tolerance (default: the integrator's)", None, "positive"),
+        Key("project", BOOLEAN, "project back onto the constraint after each step (default: the integrator's)",
+            None),
     ), kinds=("system",)),
     Table("drive", "actuation of a planar sleigh: an internal rotor, its input law, losses and forces "
           "(the input is amplitude * law(frequency_scale * t))", (

@@ -94,7 +94,7 @@ class SleighReader(ValueReader):
         mass = self.number(body, "body", "mass", positive=True)
         inertia = self.number(body, "body", "inertia", positive=True)
         com = self.pair(body, "body", "center_of_mass", default=(0.0, 0.0))
-        density = self.number(data.get("fluid", {}), "fluid", "density", default=1.0, nonnegative=True)
+        density = self.values(data.get("fluid", {}), schema.scenario_table("fluid"))["density"]
         shape = data.get("shape")
         if shape is None:
             return RigidSleigh(mass, inertia, com, shape=None, density=0.0)
@@ -140,29 +140,18 @@ class SleighReader(ValueReader):
         for key in ("velocity", "position"):
             if key in table:
                 raise self.error(f"initial.{key}", "belongs to a [system] scenario (a sleigh takes omega, v1, ...)")
-        v2 = self.number(table, "initial", "v2", default=0.0)
-        if v2 != 0.0:
-            raise self.error("initial.v2", f"violates the blade constraint v2 = 0 (residual {v2:g})")
-        return Initial(
-            omega=self.number(table, "initial", "omega"),
-            v1=self.number(table, "initial", "v1"),
-            phi=self.number(table, "initial", "phi", default=0.0),
-            x=self.number(table, "initial", "x", default=0.0),
-            y=self.number(table, "initial", "y", default=0.0),
-        )
+        values = self.values(table, schema.scenario_table("initial"), kind="geometry")
+        if values["v2"] != 0.0:
+            raise self.error("initial.v2", f"violates the blade constraint v2 = 0 (residual {values['v2']:g})")
+        return Initial(**{name: values[name] for name in ("omega", "v1", "phi", "x", "y")})
 
     def times(self, table: dict | None, sleigh: PlanarSleigh, initial: Initial | None):
         if table is None and isinstance(sleigh, CirculationSleigh) and initial is not None:
             return sleigh.default_times(initial.omega, initial.v1, DEFAULT_SAMPLES)
         if table is None:
             return default_times(sleigh, initial) if initial is not None else None
-        start = self.number(table, "time", "start")
-        stop = self.number(table, "time", "stop")
-        samples = table.get("samples")
-        if samples is None:
-            raise self.error("time.samples", "missing")
-        if isinstance(samples, bool) or not isinstance(samples, int):
-            raise self.error("time.samples", f"must be an integer, got {type_name(samples)}")
+        values = self.values(table, schema.scenario_table("time"))
+        start, stop, samples = values["start"], values["stop"], values["samples"]
         if samples < 2 or samples > MAX_SAMPLES:
             raise self.error("time.samples", f"must be between 2 and {MAX_SAMPLES}, got {samples}")
         if not stop > start:

@@ -9,6 +9,7 @@ from ..errors import ConstraintError, HydrosleighError
 from ..inertia import spatial_rigid_inertia
 from ..inertia.added import added_inertia
 from ..shapes import SPATIAL_SHAPES
+from . import schema
 from .scenarios import SystemScenario
 from .sleigh_reader import SleighReader
 
@@ -70,7 +71,7 @@ class SystemReader(SleighReader):
         com = self.vector(body.get("center_of_mass", [0.0, 0.0, 0.0]), "body.center_of_mass", 3)
         total = spatial_rigid_inertia(mass, inertia, com)
         if "shape" in data:
-            density = self.number(data.get("fluid", {}), "fluid", "density", default=1.0, nonnegative=True)
+            density = self.values(data.get("fluid", {}), schema.scenario_table("fluid"))["density"]
             total = total + density * self.spatial_added_inertia(data["shape"])
         return total
 
@@ -97,17 +98,6 @@ class SystemReader(SleighReader):
         return velocity, position
 
     def integration(self, table: dict) -> dict:
-        options = {}
-        if "method" in table:
-            if not isinstance(table["method"], str):
-                raise self.error("integration.method", "must be a string such as \"DOP853\"")
-            options["method"] = table["method"]
-        for key in ("rtol", "atol"):
-            if key in table:
-                options[key] = self.number(table, "integration", key, positive=True)
-        if "project" in table:
-            if not isinstance(table["project"], bool):
-                raise self.error("integration.project", "must be true or false")
-            options["project"] = table["project"]
-        return options
-
+        """The options given in ``[integration]`` (the others keep the integrator's defaults)."""
+        values = self.values(table, schema.scenario_table("integration"))
+        return {name: value for name, value in values.items() if value is not None}
