@@ -94,7 +94,7 @@ class SleighReader(ValueReader):
         mass = self.number(body, "body", "mass", positive=True)
         inertia = self.number(body, "body", "inertia", positive=True)
         com = self.pair(body, "body", "center_of_mass", default=(0.0, 0.0))
-        density = self.values(data.get("fluid", {}), schema.scenario_table("fluid"))["density"]
+        density = self.values(data.get("fluid", {}), schema.scenario_table("fluid"), kind="geometry")["density"]
         shape = data.get("shape")
         if shape is None:
             return RigidSleigh(mass, inertia, com, shape=None, density=0.0)

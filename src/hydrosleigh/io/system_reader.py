@@ -71,7 +71,7 @@ class SystemReader(SleighReader):
         com = self.vector(body.get("center_of_mass", [0.0, 0.0, 0.0]), "body.center_of_mass", 3)
         total = spatial_rigid_inertia(mass, inertia, com)
         if "shape" in data:
-            density = self.values(data.get("fluid", {}), schema.scenario_table("fluid"))["density"]
+            density = self.values(data.get("fluid", {}), schema.scenario_table("fluid"), kind="system")["density"]
             total = total + density * self.spatial_added_inertia(data["shape"])
         return total
 
