@@ -42,6 +42,7 @@ def test_cycle_command_prints_the_cycle_of_the_library(tmp_path, capsys):
                                             torque=TimeLaw.sine(1.0, 2.0), damping=[0.2, 0.5]))
     assert abs(data["mean_speed"] - library.mean_speed) < 1e-10
     assert data["stable"] and abs(data["period"] - np.pi) < 1e-14
+    np.testing.assert_allclose(data["monodromy"], library.monodromy, atol=1e-9)
     assert max(abs(v) for v in data["balance_residuals"].values()) < 1e-8
     assert abs(data["harmonic_balance"]["error"]) < 1e-5
     assert json.loads((tmp_path / "out" / "cycle.json").read_text())["mean_speed"] == data["mean_speed"]

@@ -37,7 +37,10 @@ def test_without_rotor_matches_the_core_engine_and_balances_energy():
 def test_planar_rotor_energy_balance_and_constraint(mode):
     law = TimeLaw.sine(0.8, 2.0, phase=0.3)
     rotor = Rotor(1.2, torque=law) if mode == "torque" else Rotor(1.2, angle=law)
-    system = hs.EPSSystem.planar_sleigh(SLEIGH).with_forces(LinearDamping([0.2, 0.4, 0.0]))
+    times = np.linspace(0.0, 10.0, 11)  # a sampled thrust and torque, interpolated in time
+    sampled = ExternalForce(times=times, samples=np.stack([0.1 * np.cos(times), 0.2 + 0.05 * times,
+                                                           np.zeros_like(times)], axis=1))
+    system = hs.EPSSystem.planar_sleigh(SLEIGH).with_forces(LinearDamping([0.2, 0.4, 0.0]), sampled)
     run = DrivenSystem(system, rotor).simulate([0.1, 0.5, 0.0], np.linspace(0.0, 10.0, 201), rotor_rate0=0.4,
                                                rtol=1e-12, atol=1e-13)
     assert run.max_energy_balance_error < 1e-9

@@ -79,7 +79,8 @@ class LimitCycle:
         return {
             "period": self.period, "t0": self.t0, "omega0": self.state[0], "v10": self.state[1],
             "mean_speed": self.mean_speed, "mean_turning_rate": self.mean_turning_rate,
-            "floquet_multipliers": multipliers, "stable": self.stable, "newton_iterations": self.iterations,
+            "floquet_multipliers": multipliers, "monodromy": self.monodromy.tolist(), "stable": self.stable,
+            "newton_iterations": self.iterations,
             "periodicity_residual": self.residual,
             "means": {k: v for k, v in self.means.items() if k != "end"}, "balance_residuals": self.balance,
             "displacement_per_period": list(self.displacement), "rotation_per_period": self.rotation,
