@@ -274,27 +274,25 @@ def test_without_numba(monkeypatch):
     """engine='numba' names the missing extra; 'auto' falls back to NumPy."""
     import sys
 
-    import hydrosleigh.sleigh
     from hydrosleigh.errors import OptionalDependencyError
-    from hydrosleigh.sleigh import trajectory
+    from hydrosleigh.kernels import _jit
 
-    monkeypatch.setitem(sys.modules, "hydrosleigh._batch_numba", None)
-    monkeypatch.setitem(sys.modules, "hydrosleigh.sleigh._fast", None)
-    monkeypatch.delattr(hs, "_batch_numba", raising=False)  # "from . import x" looks at the package first
-    monkeypatch.delattr(hydrosleigh.sleigh, "_fast", raising=False)
-    trajectory.numba_available.cache_clear()
+    monkeypatch.setitem(sys.modules, "numba", None)
+    _jit.numba_available.cache_clear()
+    _jit.compiled.cache_clear()
     try:
         inertias = np.array([_matrix(BASE)] * 3)
         with pytest.raises(OptionalDependencyError, match=r"hydrosleigh\[fast\]"):
             batch.asymptotics(inertias, engine="numba")
         with pytest.raises(OptionalDependencyError, match=r"hydrosleigh\[fast\]"):
             batch.trajectories(inertias, 0.3, -1.0, np.linspace(-1.0, 1.0, 5), engine="numba")
-        assert not trajectory.numba_available()
+        assert not _jit.numba_available()
         auto = batch.trajectories(inertias, 0.3, -1.0, np.linspace(-1.0, 1.0, 5))
         np.testing.assert_allclose(auto.x[0], hs.PlanarSleigh(hs.PlanarInertia(**BASE)).trajectory(
             0.3, -1.0, np.linspace(-1.0, 1.0, 5)).x, atol=1e-12)
     finally:
-        trajectory.numba_available.cache_clear()
+        _jit.numba_available.cache_clear()
+        _jit.compiled.cache_clear()
 
 
 def test_batch_asymptotics_against_independent_integration():

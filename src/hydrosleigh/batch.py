@@ -1,198 +1,68 @@
 """Many planar sleighs at once: exact trajectories and asymptotic data over arrays of tensors.
 
-Every function here is the vectorised twin of a single-case one and agrees with it to 1e-12
-(``tests/test_batch.py``):
+The functions here call the same kernels (:mod:`hydrosleigh.kernels.sleigh`,
+:mod:`hydrosleigh.kernels.positions`) as the single-case API on arrays, after the same validation
+(:mod:`hydrosleigh.sleigh.validation`), and agree with it to 1e-12 (``tests/test_batch.py``):
 
 - :func:`trajectories` -- :meth:`hydrosleigh.PlanarSleigh.trajectory` (``method="exact"``): the explicit
-  solution (eqs. sol, pars and phi's of the reference paper) and the quadrature of the point C
-  (:mod:`hydrosleigh.sleigh.trajectory`), for ``n`` tensors and initial data on a shared time grid;
+  solution (eqs. (20)-(22) of [1]_) and the quadrature of the point C, for ``n`` tensors and initial data on
+  a shared time grid; :func:`iter_trajectories` streams them in chunks of cases;
 - :func:`asymptotics` -- :meth:`hydrosleigh.PlanarSleigh.asymptotics`: one array per field of
-  :class:`hydrosleigh.sleigh.Asymptotics` (eqs. pars, rad, E:def_E, Theorem 4.2), NaN where the
-  single-case value is ``None``.
+  :class:`hydrosleigh.sleigh.Asymptotics` (eqs. (18), (19), (21), (25) of [1]_), NaN where the single-case
+  value is ``None``.
 
-Tensors are ``(n, 3, 3)`` arrays in the layout of DESIGN.md, ``[[J, -L2, L1], [-L2, M, Z], [L1, Z, N]]``,
-validated once per call (finite, symmetric, positive definite by the criterion of
-:class:`~hydrosleigh.PlanarInertia`); an error names the offending index. The generic 3D engine in batch
-is :mod:`hydrosleigh.batch_eps`.
+Tensors are ``(n, 3, 3)`` arrays in the layout ``[[J, -L2, L1], [-L2, M, Z], [L1, Z, N]]``; an error
+names the offending index. ``engine="auto" | "numpy" | "numba"`` selects the backend by the one rule of
+:mod:`hydrosleigh.sleigh.engine`. The generic 3D engine in batch is :mod:`hydrosleigh.batch_eps`.
 
-Both functions take ``engine="auto" | "numpy" | "numba"``: the NumPy code (cache-sized blocks for the
-asymptotic data; solutions grouped by panel need, under a node budget, for the trajectories) is the
-reference; the optional extra ``[fast]`` (numba) compiles the same formulas
-(:mod:`hydrosleigh._batch_numba`, :mod:`hydrosleigh.sleigh._fast`), used by ``"auto"`` for batches of at
-least :data:`NUMBA_THRESHOLD` records or samples when numba is installed.
+References
+----------
+.. [1] Yu. N. Fedorov and L. C. Garcia-Naranjo, "The hydrodynamic Chaplygin sleigh",
+   J. Phys. A: Math. Theor. 43 (2010) 434013, arXiv:1004.4484.
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from ._validate import time_grid
-from .errors import HydrosleighError, InertiaError, OptionalDependencyError
-from .sleigh.explicit import ON_LINE_TOLERANCE
-from .sleigh.trajectory import (
-    GAUSS_NODES,
-    GAUSS_WEIGHTS,
-    MAX_PANEL_WIDTH,
-    PHASE_PER_PANEL,
-    T_CUT,
-    numba_available,
-    panel_widths,
-    transition_configuration_arrays,
-    transition_state_arrays,
-    uniform_positions,
-)
+from .errors import HydrosleighError
+from .kernels import sleigh as ks
+from .kernels._jit import compiled
+from .kernels.positions import panel_width
+from .sleigh import validation as v
+from .sleigh.asymptotics import ASYMPTOTIC_NAMES, check_scale
+from .sleigh.engine import evaluate, select_engine
+from .sleigh.records import Regime, SolutionArrays
+from .sleigh.trajectory import limit_centres, transition_states
 
-# regime codes of BatchTrajectories.regime, in the order of REGIMES
-REGIMES = ("transition", "equilibrium", "all-equilibria", "rest")
-TRANSITION, EQUILIBRIUM, ALL_EQUILIBRIA, REST = range(4)
+__all__ = ["ASYMPTOTIC_FIELDS", "INITIAL_FIELDS", "MAX_OUTPUT_BYTES", "REGIMES", "ROTATION_CODES",
+           "BatchTrajectories", "asymptotics", "inertia_components", "iter_trajectories", "trajectories"]
+
+# regime codes of BatchTrajectories.regime, in the order of REGIMES (Regime.code)
+REGIMES = tuple(Regime.from_code(code).value for code in range(len(Regime)))
+TRANSITION, EQUILIBRIUM, ALL_EQUILIBRIA, REST = ks.TRANSITION, ks.EQUILIBRIUM, ks.ALL_EQUILIBRIA, ks.REST
 # the sense of rotation of limit_rotation / past_rotation as numbers
 ROTATION_CODES = {1: "counterclockwise", -1: "clockwise", 0: None}
-_SPD_RTOL = 1e-10  # as hydrosleigh._validate.symmetric_positive_definite
-_CHUNK_ELEMENTS = 1 << 17  # (cases x samples) per kernel call: bounded memory, cache-friendly
-_BLOCK = 16384  # rows per block of the asymptotic data: temporaries stay in cache
-
-
-# -- input validation -----------------------------------------------------------------------------------
-def _inertia_array(inertias) -> np.ndarray:
-    try:
-        m = np.asarray(inertias, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise InertiaError("inertias must be an (n, 3, 3) array of numbers") from exc
-    if m.ndim != 3 or m.shape[1:] != (3, 3) or m.shape[0] == 0:
-        raise InertiaError(f"inertias must have shape (n, 3, 3) with n >= 1, got {m.shape}")
-    return np.ascontiguousarray(m).reshape(-1, 9)
-
-
-def _blocks(n: int):
-    for start in range(0, n, _BLOCK):
-        yield slice(start, min(start + _BLOCK, n))
-
-
-def _check_block(f: np.ndarray, start: int) -> None:
-    """Validate rows ``f`` ``(b, 9)`` (flattened tensors, global index ``start + row``).
-
-    Finite; symmetric to ``1e-10`` of the largest entry; positive definite with
-    ``lambda_min > 1e-10 lambda_max`` as :meth:`PlanarInertia.from_matrix` requires (see
-    :func:`_check_entries`, :func:`_check_definite`).
-    """
-    _check_entries(f, start)
-    J, M, N = f[:, 0], f[:, 4], f[:, 8]
-    L2, L1, Z = -0.5 * (f[:, 1] + f[:, 3]), 0.5 * (f[:, 2] + f[:, 6]), 0.5 * (f[:, 5] + f[:, 7])
-    D = M * J - L2**2
-    _check_definite(f, start, J, M, N, D, J * Z**2 + 2.0 * L1 * L2 * Z + M * L1**2)
-
-
-_LOWER, _UPPER = [3, 6, 7], [1, 2, 5]  # flat indices of the entries below and above the diagonal
-
-
-def _check_entries(f: np.ndarray, start: int) -> None:
-    """Finite, and symmetric to ``1e-10`` of the row's largest entry (exactly symmetric rows pass at once)."""
-    if not math.isfinite(float(f.sum())):  # a NaN or an infinity (or an overflowing sum): find the row
-        _reject(~np.isfinite(f).all(axis=1), start, "inertias[{}] must be finite")
-    lower, upper = f[:, _LOWER], f[:, _UPPER]
-    if np.array_equal(lower, upper):
-        return
-    asymmetry = np.abs(lower - upper).max(axis=1)
-    scale = np.abs(f).max(axis=1)
-    _reject(asymmetry > _SPD_RTOL * np.maximum(scale, np.finfo(float).tiny), start, "inertias[{}] is not symmetric")
-
-
-def _check_definite(f, start, J, M, N, D, E) -> None:
-    """Positive definite as :meth:`PlanarInertia.from_matrix` requires. The Sylvester test (``J > 0``,
-    ``D > 0``, ``det = N D - E > 0``, with ``lambda_min / lambda_max >= det / trace^3``) clears the
-    well-conditioned rows; eigenvalues are computed only for the doubtful ones."""
-    trace = J + M + N
-    clear = (J > 0.0) & (D > 0.0) & (N * D - E > (1e3 * _SPD_RTOL) * (trace * trace * trace))
-    if clear.all():
-        return
-    doubtful = np.flatnonzero(~clear)
-    m = f[doubtful].reshape(-1, 3, 3)
-    eig = np.linalg.eigvalsh(0.5 * (m + m.transpose(0, 2, 1)))
-    bad = (eig[:, 0] <= _SPD_RTOL * np.maximum(eig[:, -1], 0.0)) | (eig[:, 0] <= 0.0)
-    if np.any(bad):
-        k = int(np.argmax(bad))
-        raise InertiaError(f"inertias[{start + int(doubtful[k])}] is not positive definite "
-                           f"(smallest eigenvalue {eig[k, 0]:.6g})")
+MAX_OUTPUT_BYTES = 2 << 30  # the default limit of trajectories(): 2 GiB of output arrays
+_CHUNK_ELEMENTS = 1 << 17  # (cases x samples) per NumPy kernel call: bounded memory, cache-friendly
+_NUMBA_CHUNK_ELEMENTS = 1 << 22  # per compiled call (no temporaries but the outputs of the chunk)
 
 
 def inertia_components(inertias) -> dict[str, np.ndarray]:
-    """Validate ``(n, 3, 3)`` tensors (see :func:`_check_block`) and read ``J, L1, L2, M, N, Z`` (each
-    ``(n,)``) off their symmetrised rows.
+    """Validate ``(n, 3, 3)`` tensors (:func:`hydrosleigh.sleigh.validation.tensors`) and read
+    ``J, L1, L2, M, N, Z`` (each ``(n,)``) off their symmetrised rows.
 
     Raises
     ------
     InertiaError
         Naming the first offending index.
     """
-    f = _inertia_array(inertias)
-    for block in _blocks(f.shape[0]):
-        _check_block(f[block], block.start)
-    return {"J": f[:, 0].copy(), "L1": 0.5 * (f[:, 2] + f[:, 6]), "L2": -0.5 * (f[:, 1] + f[:, 3]),
-            "M": f[:, 4].copy(), "N": f[:, 8].copy(), "Z": 0.5 * (f[:, 5] + f[:, 7])}
+    return v.tensors(inertias).components()
 
 
-def _reject(bad: np.ndarray, start: int, message: str) -> None:
-    if np.any(bad):
-        raise InertiaError(message.format(start + int(np.argmax(bad))))
-
-
-def _per_case(value, n: int, name: str) -> np.ndarray:
-    """A scalar or an ``(n,)`` array of finite floats, broadcast to ``(n,)``."""
-    try:
-        array = np.asarray(value, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise HydrosleighError(f"{name} must be a number or an array of {n} numbers") from exc
-    if array.ndim > 1 or (array.ndim == 1 and array.shape[0] != n):
-        raise HydrosleighError(f"{name} must be a number or have shape ({n},), got shape {array.shape}")
-    bad = ~np.isfinite(np.broadcast_to(array, (n,)))
-    if np.any(bad):
-        raise HydrosleighError(f"{name}[{int(np.argmax(bad))}] must be finite")
-    return np.broadcast_to(array, (n,)).copy()
-
-
-# -- the explicit solution, vectorised ---------------------------------------------------------------------
-def _constants(c: dict) -> dict[str, np.ndarray]:
-    """``D, E`` and ``alpha, beta, c1, c2`` of eq. (pars) (NaN where ``E = 0``, i.e. ``L1 = Z = 0``)."""
-    J, L1, L2, M, Z = c["J"], c["L1"], c["L2"], c["M"], c["Z"]
-    D = M * J - L2**2
-    E = J * Z**2 + 2.0 * L1 * L2 * Z + M * L1**2
-    with np.errstate(divide="ignore", invalid="ignore"):
-        safe_E = np.where(E == 0.0, np.nan, E)
-        root_d = np.sqrt(D)
-        return {
-            "D": D,
-            "E": E,
-            "alpha": -D * Z / safe_E,
-            "beta": D * L1 / safe_E,
-            "c1": root_d * (Z * L2 + M * L1) / safe_E,
-            "c2": root_d * (L1 * L2 + Z * J) / safe_E,
-        }
-
-
-def _solution(c: dict, k: dict, omega0: np.ndarray, v10: np.ndarray) -> dict[str, np.ndarray]:
-    """``energy, A, sigma, tau0, regime`` as :func:`hydrosleigh.sleigh.explicit_solution` finds them."""
-    J, L1, L2, M, Z, D, E = c["J"], c["L1"], c["L2"], c["M"], c["Z"], k["D"], k["E"]
-    energy = 0.5 * (J * omega0**2 + M * v10**2 - 2.0 * L2 * omega0 * v10)
-    A = np.where(energy > 0.0, np.sqrt(np.maximum(2.0 * energy * E, 0.0)) / D, 0.0)
-    A = np.where(E == 0.0, 0.0, A)
-    safe_A = np.where(A > 0.0, A, 1.0)
-    signed_sech = (L1 * omega0 + Z * v10) / (safe_A * np.sqrt(D))
-    tanh0 = ((Z * L2 + M * L1) * v10 - (L1 * L2 + Z * J) * omega0) / (safe_A * D)
-    regime = np.full(omega0.shape, TRANSITION, dtype=np.int8)
-    regime[np.abs(signed_sech) <= ON_LINE_TOLERANCE] = EQUILIBRIUM
-    regime[A == 0.0] = REST
-    regime[E == 0.0] = ALL_EQUILIBRIA
-    moving = regime == TRANSITION
-    sigma = np.where(moving, np.where(signed_sech > 0.0, 1.0, -1.0), 0.0)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        tau0 = np.where(moving, np.arcsinh(tanh0 / np.abs(signed_sech)), 0.0)
-    return {"energy": energy, "A": A, "sigma": sigma, "tau0": tau0, "regime": regime}
-
-
-# -- trajectories ---------------------------------------------------------------------------------------
 @dataclass(frozen=True, eq=False)
 class BatchTrajectories:
     """Exact motions of ``n`` sleighs sampled on a shared grid ``t`` of ``m`` times.
@@ -205,7 +75,7 @@ class BatchTrajectories:
     energy, A, sigma, tau0 : (n,) arrays
         The constants of the explicit solution (``sigma`` as float: ``+-1``, 0 off the transition).
     regime : (n,) int8 array
-        Index into :data:`REGIMES`.
+        Index into :data:`REGIMES` (:attr:`hydrosleigh.sleigh.records.Regime.code`).
     """
 
     t: np.ndarray
@@ -233,13 +103,57 @@ class BatchTrajectories:
         return np.where(self.regime == TRANSITION, -self.tau0 / np.where(self.A > 0.0, self.A, 1.0), 0.0)
 
 
-def trajectories(inertias, omega0, v10, t, phi0=0.0, x0=0.0, y0=0.0, *, engine: str = "auto") -> BatchTrajectories:
+@dataclass(frozen=True, eq=False)
+class _Cases:
+    """Validated cases: normalised tensors, their solution constants and the initial data."""
+
+    tensors: v.NormalisedTensors
+    constants: tuple  # D, E, alpha, beta, c1, c2 of the normalised tensors
+    solution: tuple  # H (normalised), A, sigma, tau0, regime
+    omega0: np.ndarray
+    v10: np.ndarray
+    phi0: np.ndarray
+    x0: np.ndarray
+    y0: np.ndarray
+
+    @property
+    def energy(self) -> np.ndarray:
+        return self.solution[0] if self.tensors.unit else self.solution[0] * self.tensors.scale
+
+    @property
+    def regime(self) -> np.ndarray:
+        return np.asarray(self.solution[4], dtype=np.int8)
+
+    def record(self, rows) -> SolutionArrays:
+        k, s, t = self.constants, self.solution, self.tensors
+        return SolutionArrays(s[1][rows], s[3][rows], s[2][rows], k[2][rows], k[3][rows], k[4][rows], k[5][rows],
+                              t.Z[rows], t.L1[rows], k[0][rows], self.phi0[rows], self.x0[rows], self.y0[rows])
+
+
+def _cases(tensors: v.NormalisedTensors, omega0, v10, phi0, x0, y0) -> _Cases:
+    n = len(tensors)
+    omega0, v10, phi0, x0, y0 = (v.per_case(value, n, name) for value, name in
+                                 ((omega0, "omega0"), (v10, "v10"), (phi0, "phi0"), (x0, "x0"), (y0, "y0")))
+    t = tensors
+    constants = evaluate(ks.solution_constants, "numpy", t.J, t.L1, t.L2, t.M, t.Z)
+    solution = evaluate(ks.explicit_constants, "numpy", t.J, t.L1, t.L2, t.M, t.Z, constants[0], constants[1],
+                        omega0, v10)
+    cases = _Cases(t, constants, solution, omega0, v10, phi0, x0, y0)
+    bad = ~np.isfinite(cases.energy) | ~np.isfinite(solution[1])
+    if np.any(bad):
+        i = int(np.argmax(bad))
+        raise HydrosleighError(f"omega0[{i}], v10[{i}]: the energy of ({omega0[i]:g}, {v10[i]:g}) overflows float64")
+    return cases
+
+
+def trajectories(inertias, omega0, v10, t, phi0=0.0, x0=0.0, y0=0.0, *, engine: str = "auto",
+                 max_bytes: int | None = None) -> BatchTrajectories:
     """Exact trajectories of ``n`` sleighs from their states at ``t = 0``.
 
     Parameters
     ----------
     inertias : (n, 3, 3) array
-        Total tensors in the layout of DESIGN.md.
+        Total tensors ``[[J, -L2, L1], [-L2, M, Z], [L1, Z, N]]``.
     omega0, v10 : (n,) arrays (or scalars)
         Initial body velocities.
     t : (m,) array
@@ -247,52 +161,95 @@ def trajectories(inertias, omega0, v10, t, phi0=0.0, x0=0.0, y0=0.0, *, engine: 
     phi0, x0, y0 : scalars or (n,) arrays
         Initial configuration.
     engine : {"auto", "numpy", "numba"}
-        ``"numba"``: the compiled uniform-grid kernel (:mod:`hydrosleigh.sleigh._fast`, extra ``[fast]``);
-        ``"auto"``: numba when installed and the batch has at least ``NUMBA_THRESHOLD`` samples in all.
+        The backend (:func:`hydrosleigh.sleigh.engine.select_engine`, work ``n m``).
+    max_bytes : int, optional
+        Refuse (before computing) when the five ``(n, m)`` float64 outputs would exceed this many bytes;
+        default :data:`MAX_OUTPUT_BYTES`. Use :func:`iter_trajectories` for more.
 
     Returns
     -------
     BatchTrajectories
         Equal to ``PlanarSleigh(inertias[i]).trajectory(omega0[i], v10[i], t, ...)`` to 1e-12.
     """
-    c = inertia_components(inertias)
-    n = c["J"].shape[0]
-    omega0, v10 = _per_case(omega0, n, "omega0"), _per_case(v10, n, "v10")
-    phi0, x0, y0 = (_per_case(v, n, name) for v, name in ((phi0, "phi0"), (x0, "x0"), (y0, "y0")))
+    f = v.flat_tensors(inertias)
     t = time_grid(t)
-    k = _constants(c)
-    s = _solution(c, k, omega0, v10)
-    moving = s["regime"] == TRANSITION
-    shape = (n, t.size)
-    omega, v1 = np.empty(shape), np.empty(shape)
-    phi, x, y = np.empty(shape), np.empty(shape), np.empty(shape)
+    _check_output_size(f.shape[0], t.size, max_bytes)
+    tensors = v.tensors(f)
+    cases = _cases(tensors, omega0, v10, phi0, x0, y0)
+    return _run(cases, np.arange(len(tensors)), t, select_engine(engine, len(tensors) * t.size))
+
+
+def iter_trajectories(inertias, omega0, v10, t, phi0=0.0, x0=0.0, y0=0.0, *, engine: str = "auto",
+                      cases_per_chunk: int | None = None):
+    """:func:`trajectories` in consecutive chunks of cases: yields ``(rows, BatchTrajectories)`` with
+    ``rows`` the slice of the cases, so that the peak memory stays within about four chunks' output
+    (a chunk is ``40 cases_per_chunk m`` bytes, by default about 64 MiB) plus the quadrature's workspace
+    (at most 16 arrays of :data:`hydrosleigh.sleigh.trajectory.NODE_BUDGET` floats), however many cases
+    there are (``tests/sleigh/test_scale_and_limits.py``). All input is validated before the first chunk."""
+    tensors = v.tensors(inertias)
+    t = time_grid(t)
+    cases = _cases(tensors, omega0, v10, phi0, x0, y0)
+    n = len(tensors)
+    size = cases_per_chunk if cases_per_chunk is not None else max(1, (64 << 20) // (40 * t.size))
+    if not isinstance(size, int | np.integer) or size < 1:
+        raise HydrosleighError(f"cases_per_chunk must be a positive integer, got {cases_per_chunk!r}")
+    chosen = select_engine(engine, min(n, size) * t.size)
+    for start in range(0, n, size):
+        rows = slice(start, min(start + size, n))
+        yield rows, _run(cases, np.arange(rows.start, rows.stop), t, chosen)
+
+
+def _check_output_size(n: int, m: int, max_bytes: int | None) -> None:
+    limit = MAX_OUTPUT_BYTES if max_bytes is None else max_bytes
+    needed = 5 * 8 * n * m
+    if needed > limit:
+        raise HydrosleighError(
+            f"batch.trajectories: the output would take {needed / 2**30:.3g} GiB (5 arrays of {n} x {m} float64), "
+            f"above the limit max_bytes = {limit / 2**30:.3g} GiB; ask for fewer cases or samples, raise "
+            "max_bytes, or stream the cases with batch.iter_trajectories")
+
+
+def _run(cases: _Cases, rows: np.ndarray, t: np.ndarray, engine: str) -> BatchTrajectories:
+    """The trajectories of the cases ``rows``."""
+    shape = (rows.size, t.size)
+    omega, v1, phi, x, y = (np.empty(shape) for _ in range(5))
+    regime = cases.regime[rows]
+    moving = regime == TRANSITION
+    step = max(1, _CHUNK_ELEMENTS // t.size)
     still = np.flatnonzero(~moving)
-    omega[still], v1[still] = omega0[still, None], v10[still, None]
-    phi[still], x[still], y[still] = uniform_positions(
-        omega0[still, None], v10[still, None], t[None, :], phi0[still, None], x0[still, None], y0[still, None]
-    )
-    columns = {**c, **k, **s, "phi0": phi0, "x0": x0, "y0": y0}
-    names = ("A", "tau0", "sigma", "alpha", "beta", "c1", "c2", "Z", "L1", "D", "phi0", "x0", "y0")
-    if _compiled_kernel(engine, n * t.size) is not None:
-        rows = np.flatnonzero(moving)
-        if rows.size:
-            state = transition_state_arrays(*(columns[name][rows] for name in names), t, engine="numba")
-            omega[rows], v1[rows], phi[rows], x[rows], y[rows] = state
-    else:
-        for rows in _transition_chunks(columns, np.flatnonzero(moving), t.size):
-            p = {name: value[rows] for name, value in columns.items()}
-            omega[rows], v1[rows], phi[rows], x[rows], y[rows] = transition_state_arrays(
-                *(p[name] for name in names), t
-            )
-    return BatchTrajectories(t=t, omega=omega, v1=v1, phi=phi, x=x, y=y, energy=s["energy"], A=s["A"],
-                             sigma=s["sigma"], tau0=s["tau0"], regime=s["regime"])
+    for start in range(0, still.size, step):
+        local = still[start:start + step]
+        g = rows[local]
+        omega[local], v1[local] = cases.omega0[g, None], cases.v10[g, None]
+        phi[local], x[local], y[local] = ks.uniform_motion(cases.omega0[g, None], cases.v10[g, None], t[None, :],
+                                                           cases.phi0[g, None], cases.x0[g, None], cases.y0[g, None])
+    for local in _transition_chunks(cases, rows, np.flatnonzero(moving), t.size, engine):
+        omega[local], v1[local], phi[local], x[local], y[local] = transition_states(cases.record(rows[local]), t,
+                                                                                    engine)
+    state = (omega, v1, phi, x, y)
+    for name, values in zip(("omega", "v1", "phi", "x", "y"), state, strict=True):
+        if not np.isfinite(values).all():
+            i = int(rows[np.argmax(~np.isfinite(values).all(axis=1))])
+            largest = float(np.abs(t).max())
+            raise HydrosleighError(f"t: {name} of case {i} is not representable in float64 at |t| = {largest:g} "
+                                   f"(A |t| = {float(cases.solution[1][i]) * largest:g})")
+    return BatchTrajectories(t, *state, energy=cases.energy[rows], A=cases.solution[1][rows],
+                             sigma=cases.solution[2][rows], tau0=cases.solution[3][rows], regime=regime)
 
 
-def _transition_chunks(columns: dict, moving: np.ndarray, samples: int):
-    """Index arrays of transition cases in chunks of similar panel needs (sorted by ``A / width``)."""
+def _transition_chunks(cases: _Cases, rows: np.ndarray, moving: np.ndarray, samples: int, engine: str):
+    """Local index arrays of transition cases in chunks; for NumPy of similar panel needs (sorted by
+    ``A / width``)."""
     if moving.size == 0:
         return
-    need = columns["A"][moving] / panel_widths(columns["alpha"][moving], columns["c1"][moving])
+    if engine == "numba":
+        size = max(1, _NUMBA_CHUNK_ELEMENTS // samples)
+        for start in range(0, moving.size, size):
+            yield moving[start:start + size]
+        return
+    g = rows[moving]
+    k, s = cases.constants, cases.solution
+    need = s[1][g] / panel_width(k[2][g], s[2][g] * k[4][g])
     ordered = moving[np.argsort(need, kind="stable")]
     size = max(1, _CHUNK_ELEMENTS // max(samples, 1))
     for start in range(0, ordered.size, size):
@@ -312,11 +269,11 @@ INITIAL_FIELDS = ("energy", "A", "sigma", "time_shift", "regime", "past_center_x
 def asymptotics(inertias, omega0=None, v10=None, phi0=0.0, x0=0.0, y0=0.0, *,
                 engine: str = "auto") -> dict[str, np.ndarray]:
     """Asymptotic data of ``n`` sleighs: a dict of ``(n,)`` arrays, one per field of
-    :class:`hydrosleigh.sleigh.Asymptotics` (the JSON contract of DESIGN.md).
+    :class:`hydrosleigh.sleigh.Asymptotics` (the JSON contract of ``hydrosleigh asymptotics``).
 
-    Fields (:data:`ASYMPTOTIC_FIELDS`): ``J .. Z, D, E``; ``alpha, beta, c1, c2`` (eq. pars);
-    ``radius = |L1/Z|`` (eq. rad); ``center_point_x/_y``, the body coordinates ``(0, -L1/Z)`` of the
-    point C; ``center_distance`` (Theorem 4.2, eq. E:distance_sqd); ``turning_angle = |c1| pi`` and
+    Fields (:data:`ASYMPTOTIC_FIELDS`): ``J .. Z, D, E``; ``alpha, beta, c1, c2`` (eq. (21) of [1]_);
+    ``radius = |L1/Z|`` (eq. (18)); ``center_point_x/_y``, the body coordinates ``(0, -L1/Z)`` of the
+    point C; ``center_distance`` (Theorem 4.2, eq. (25)); ``turning_angle = |c1| pi`` and
     ``loops`` (``Z = 0``, ``L1 != 0`` only); ``limit_rotation`` / ``past_rotation`` as ``+1``
     (counterclockwise), ``-1`` (clockwise) or ``0`` (straight lines), see :data:`ROTATION_CODES`;
     ``stability_rate = E/D``; ``has_invariant_measure`` (bool). Undefined values are NaN.
@@ -325,154 +282,56 @@ def asymptotics(inertias, omega0=None, v10=None, phi0=0.0, x0=0.0, y0=0.0, *,
     ``regime`` code (:data:`REGIMES`), the signed turning angle ``sigma c1 pi``, and the centres of the
     past and future limit circles in the plane (``Z != 0`` and transition only).
 
-    ``engine``: ``"numpy"`` (cache-sized blocks), ``"numba"`` (the compiled kernel of the optional extra
-    ``[fast]``, same formulas in the same order) or ``"auto"`` (numba when installed and
-    ``n >= NUMBA_THRESHOLD``).
+    ``engine``: the backend (:func:`hydrosleigh.sleigh.engine.select_engine`, work ``n``).
     """
-    f = _inertia_array(inertias)
-    n = f.shape[0]
-    out = {name: np.empty(n, dtype=_DTYPES.get(name, np.float64)) for name in ASYMPTOTIC_FIELDS}
-    kernel = _compiled_kernel(engine, n)
-    if kernel is not None:
-        status = kernel.fill(f, out, _SPD_RTOL)
-        if status.any():  # the NumPy checks name the offending row, or clear the doubtful ones
-            for block in _blocks(n):
-                _check_block(f[block], block.start)
-    else:
-        for block in _blocks(n):
-            _check_entries(f[block], block.start)
-            view = {name: value[block] for name, value in out.items()}
-            _asymptotic_block(f[block], view)
-            _check_definite(f[block], block.start, *(view[name] for name in ("J", "M", "N", "D", "E")))
-    c = k = out
     if (omega0 is None) != (v10 is None):
         raise HydrosleighError("asymptotics: give both omega0 and v10, or neither")
+    f = v.flat_tensors(inertias)
+    n = f.shape[0]
+    engine = select_engine(engine, n)
+    buffer = np.empty((6 + len(ASYMPTOTIC_NAMES), n))
+    values = buffer[6:]
+
+    def per_block(block, t):
+        parts = evaluate(ks.asymptotic_fields, "numpy", t.J[block], t.L1[block], t.L2[block], t.M[block],
+                         t.Z[block])
+        for row, part in zip(values, parts, strict=True):
+            row[block] = part
+        return values[0, block], values[1, block]
+
+    tensors = v.tensors(f, engine, per_block, buffer[:6])
+    if engine == "numba":
+        compiled(ks.asymptotic_rows)(tensors.J, tensors.L1, tensors.L2, tensors.M, tensors.Z, values)
+    fields = dict(zip(ASYMPTOTIC_NAMES, values, strict=True))
+    out = tensors.components()
+    scale = tensors.scale
+    if tensors.unit:
+        out.update(D=fields["D"], E=fields["E"], stability_rate=fields["stability_rate"])
+    else:
+        check_scale(fields["D"], fields["E"], scale, "inertias")
+        out.update(D=fields["D"] * scale**2, E=fields["E"] * scale**3, stability_rate=fields["stability_rate"] * scale)
+    for name in ("alpha", "beta", "c1", "c2", "radius", "center_distance", "turning_angle", "loops"):
+        out[name] = fields[name]
+    out["center_point_y"] = fields["center_y"]
+    out["center_point_x"] = np.where(np.isnan(fields["center_y"]), np.nan, 0.0)
+    out["limit_rotation"] = fields["limit_rotation"].astype(np.int8)
+    out["past_rotation"] = -out["limit_rotation"]
+    out["has_invariant_measure"] = fields["has_invariant_measure"].astype(np.bool_)
+    out = {name: out[name] for name in ASYMPTOTIC_FIELDS}
     if omega0 is None:
         return out
-    omega0, v10 = _per_case(omega0, n, "omega0"), _per_case(v10, n, "v10")
-    phi0, x0, y0 = (_per_case(v, n, name) for v, name in ((phi0, "phi0"), (x0, "x0"), (y0, "y0")))
-    s = _solution(c, k, omega0, v10)
-    moving = s["regime"] == TRANSITION
-    out.update(energy=s["energy"], A=s["A"], sigma=s["sigma"], regime=s["regime"],
-               time_shift=np.where(moving, -s["tau0"] / np.where(moving, s["A"], 1.0), 0.0))
+    cases = _cases(tensors, omega0, v10, phi0, x0, y0)
+    _, A, sigma, tau0, _ = cases.solution
+    regime = cases.regime
+    moving = regime == TRANSITION
+    out.update(energy=cases.energy, A=A, sigma=sigma, regime=regime,
+               time_shift=np.where(moving, -tau0 / np.where(moving, A, 1.0), 0.0))
     signed = moving & ~np.isnan(out["turning_angle"])
-    out["turning_angle"] = np.where(signed, s["sigma"] * k["c1"] * np.pi, out["turning_angle"])
-    out.update(_limit_centers({**c, **k, **s, "phi0": phi0, "x0": x0, "y0": y0}, moving & (c["Z"] != 0.0),
-                              engine))
-    return out
-
-
-NUMBA_THRESHOLD = 20_000
-
-
-def _compiled_kernel(engine: str, n: int):
-    """The numba module for ``engine``, or ``None`` for the NumPy path."""
-    if engine not in ("auto", "numpy", "numba"):
-        raise HydrosleighError(f"engine must be 'auto', 'numpy' or 'numba', got {engine!r}")
-    if engine == "numpy" or (engine == "auto" and n < NUMBA_THRESHOLD):
-        return None
-    try:
-        from . import _batch_numba
-    except ImportError as exc:
-        if engine == "numba":
-            raise OptionalDependencyError("engine='numba' needs numba: pip install \"hydrosleigh[fast]\"") from exc
-        return None
-    return _batch_numba
-
-
-_DTYPES = {"limit_rotation": np.int8, "past_rotation": np.int8, "has_invariant_measure": np.bool_}
-
-
-def _asymptotic_block(f: np.ndarray, out: dict) -> None:
-    """The fields of :func:`hydrosleigh.sleigh.asymptotics.asymptotic_data` for validated rows ``f``
-    ``(b, 9)``, written into the ``(b,)`` arrays of ``out``.
-
-    ``center_distance`` is Theorem 4.2 (eq. E:distance_sqd) with
-    ``(cosh x - cos y) / sinh x = sign(x) [m^2 + 4 (1 + m) sin^2(y/2)] / (-m (2 + m))``, ``m = expm1(-|x|)``
-    (as :func:`~hydrosleigh.sleigh.special.cosh_minus_cos_over_sinh`, with one exponential).
-    """
-    J, M, N, L1, L2, Z = (out[name] for name in ("J", "M", "N", "L1", "L2", "Z"))
-    np.copyto(J, f[:, 0])
-    np.copyto(M, f[:, 4])
-    np.copyto(N, f[:, 8])
-    np.multiply(f[:, 2] + f[:, 6], 0.5, out=L1)
-    np.multiply(f[:, 1] + f[:, 3], -0.5, out=L2)
-    np.multiply(f[:, 5] + f[:, 7], 0.5, out=Z)
-    D, E = out["D"], out["E"]
-    np.subtract(M * J, L2**2, out=D)
-    np.add(J * Z**2 + 2.0 * L1 * L2 * Z, M * L1**2, out=E)
-    with np.errstate(divide="ignore", invalid="ignore"):  # E = 0 (L1 = Z = 0) and Z = 0 masked below
-        alpha, c1 = out["alpha"], out["c1"]
-        np.divide(-D * Z, E, out=alpha)
-        np.divide(D * L1, E, out=out["beta"])
-        root_d = np.sqrt(D)
-        np.divide(root_d * (Z * L2 + M * L1), E, out=c1)
-        np.divide(root_d * (L1 * L2 + Z * J), E, out=out["c2"])
-        np.divide(-L1, Z, out=out["center_point_y"])
-        np.abs(out["center_point_y"], out=out["radius"])
-        size = np.abs(alpha)
-        m = np.expm1(-np.pi * size)
-        sine = np.sin(0.5 * np.pi * c1)
-        sine *= sine
-        sine *= 4.0 * (1.0 + m)
-        sine += m * m
-        denominator = 2.0 + m
-        denominator *= -m
-        sine /= denominator  # the ratio (cosh - cos) / sinh
-        size *= sine
-        distance = out["center_distance"]
-        np.multiply(2.0 * np.pi * D, size, out=distance)
-        distance /= c1**2 + alpha**2
-        np.sqrt(distance, out=distance)
-        distance /= np.abs(Z)  # after the root: Z**2 underflows for |Z| < 1e-154, d ~ 1/|Z| does not
-        np.divide(E, D, out=out["stability_rate"])
-    out["center_point_x"].fill(0.0)
-    np.negative(np.sign(Z), out=out["limit_rotation"], casting="unsafe")  # lim omega = A alpha, alpha = -DZ/E
-    np.sign(Z, out=out["past_rotation"], casting="unsafe")
-    straight = Z == 0.0
-    np.logical_and(straight, L1 == 0.0, out=out["has_invariant_measure"])
-    out["turning_angle"].fill(np.nan)
-    out["loops"].fill(np.nan)
-    if straight.any():
-        for name in ("radius", "center_point_x", "center_point_y", "center_distance"):
-            out[name][straight] = np.nan
-        turning = straight & (L1 != 0.0)
-        out["turning_angle"][turning] = np.abs(c1[turning]) * np.pi
-        out["loops"][turning] = np.floor(out["turning_angle"][turning] / (2.0 * np.pi))
-        out["stability_rate"][out["has_invariant_measure"]] = np.nan
-
-
-def _limit_centers(p: dict, where: np.ndarray, engine: str = "auto") -> dict[str, np.ndarray]:
-    """Positions of C as ``T -> -inf`` and ``T -> +inf`` (past and future limit centres), NaN elsewhere.
-
-    C is frozen to machine precision beyond ``|T| = T_CUT``; the samples are taken at
-    ``T = +-(T_CUT + 1)`` (NumPy), or the drift of C is integrated to ``+-T_CUT`` (the numba kernel
-    :func:`hydrosleigh.sleigh._fast.limit_centres`, used unless ``engine="numpy"``).
-    """
-    n = p["Z"].shape[0]
-    out = {name: np.full(n, np.nan) for name in INITIAL_FIELDS[5:]}
-    rows = np.flatnonzero(where)
-    if rows.size == 0:
-        return out
-    q = {name: value[rows] for name, value in p.items()}
-    names = ("A", "tau0", "sigma", "alpha", "beta", "c1", "c2", "Z", "L1", "D", "phi0", "x0", "y0")
-    if engine != "numpy" and numba_available():
-        from .sleigh import _fast
-
-        centres = np.empty((rows.size, 4))
-        _fast.limit_centres(np.ascontiguousarray(np.stack([q[name] for name in names], axis=1)),
-                            MAX_PANEL_WIDTH, PHASE_PER_PANEL, GAUSS_NODES, GAUSS_WEIGHTS, centres)
-        for k, name in enumerate(("past_center_x", "past_center_y", "limit_center_x", "limit_center_y")):
-            out[name][rows] = centres[:, k]
-        return out
-    T_ends = np.array([-(T_CUT + 1.0), T_CUT + 1.0])
-    t = (T_ends[None, :] - q["tau0"][:, None]) / q["A"][:, None]  # (r, 2), per case
-    phi, x, y = transition_configuration_arrays(
-        *(q[name] for name in ("A", "tau0", "sigma", "alpha", "beta", "c1", "c2", "Z", "L1", "D",
-                               "phi0", "x0", "y0")), t,
-    )
-    offset = (-q["L1"] / q["Z"])[:, None]
-    cx, cy = x - offset * np.sin(phi), y + offset * np.cos(phi)
-    out["past_center_x"][rows], out["past_center_y"][rows] = cx[:, 0], cy[:, 0]
-    out["limit_center_x"][rows], out["limit_center_y"][rows] = cx[:, 1], cy[:, 1]
+    out["turning_angle"] = np.where(signed, sigma * out["c1"] * np.pi, out["turning_angle"])
+    centres = np.full((n, 4), np.nan)
+    rows = np.flatnonzero(moving & (tensors.Z != 0.0))
+    if rows.size:
+        centres[rows] = limit_centres(cases.record(rows), engine)
+    for k, name in enumerate(INITIAL_FIELDS[5:]):
+        out[name] = centres[:, k]
     return out

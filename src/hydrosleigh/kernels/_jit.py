@@ -5,13 +5,27 @@
 :class:`~hydrosleigh.errors.OptionalDependencyError` naming the extra when numba is missing. The NumPy
 engine calls the plain function, the numba engine the compiled one: one source, two engines. Importing
 this module never imports numba.
+
+A kernel may call other ``jit``-marked kernels, by the names they are imported under (not as attributes
+of a module): :func:`compiled` compiles them first and lets the caller
+see the compiled versions (numba cannot call a plain Python function). The cache of a compiled kernel is
+keyed by a digest of its own code and of every kernel it calls, so that a change in a callee in another
+file never leaves a stale compiled caller behind.
+
+:func:`where` is the one branch primitive of the kernels: ``numpy.where`` on arrays and a plain
+conditional on scalars, both in Python and under numba (where ``numpy.where`` of scalars would allocate).
 """
 
 from __future__ import annotations
 
 import functools
+import hashlib
+import marshal
+import types
 
-__all__ = ["jit", "compiled", "numba_available"]
+import numpy as np
+
+__all__ = ["jit", "compiled", "numba_available", "where"]
 
 _NJIT_OPTIONS = {"cache": True, "nogil": True, "fastmath": False, "error_model": "numpy"}
 
@@ -26,6 +40,13 @@ def jit(function=None, **options):
     return mark(function) if function is not None else mark
 
 
+def where(condition, if_true, if_false):
+    """``if_true`` where ``condition`` holds, else ``if_false`` (``numpy.where``; a conditional on scalars)."""
+    if np.ndim(condition) == 0:
+        return if_true if condition else if_false
+    return np.where(condition, if_true, if_false)
+
+
 @functools.cache
 def numba_available() -> bool:
     """True when numba can be imported (checked once; imports numba only when asked)."""
@@ -36,11 +57,53 @@ def numba_available() -> bool:
     return True
 
 
+def _callees(function) -> dict:
+    """The ``jit``-marked kernels that ``function`` refers to, by their global names."""
+    found = {name: function.__globals__.get(name) for name in function.__code__.co_names}
+    return {name: f for name, f in found.items()
+            if isinstance(f, types.FunctionType) and hasattr(f, "__hydrosleigh_jit__") and f is not function}
+
+
+def _digest(function, seen=None) -> str:
+    """A digest of the code of ``function`` and of every kernel it calls, and of the numbers it reads."""
+    seen = set() if seen is None else seen
+    seen.add(function)
+    h = hashlib.sha1(marshal.dumps(function.__code__))
+    for name in function.__code__.co_names:
+        value = function.__globals__.get(name)
+        if isinstance(value, int | float) and not isinstance(value, bool):
+            h.update(f"{name}={value!r}".encode())
+    for callee in _callees(function).values():
+        if callee not in seen:
+            h.update(_digest(callee, seen).encode())
+    return h.hexdigest()[:12]
+
+
+@functools.cache
+def _register_where() -> None:
+    from numba.core import types as nb_types
+    from numba.extending import overload
+
+    @overload(where)
+    def _where(condition, if_true, if_false):
+        if isinstance(condition, nb_types.Boolean):
+            return lambda condition, if_true, if_false: if_true if condition else if_false
+        return lambda condition, if_true, if_false: np.where(condition, if_true, if_false)
+
+
 @functools.cache
 def compiled(function):
-    """The ``numba.njit`` compilation of a :func:`jit`-marked kernel."""
+    """The ``numba.njit`` compilation of a :func:`jit`-marked kernel (and of the kernels it calls)."""
     from .._optional import import_optional
 
     numba = import_optional("numba", extra="fast", purpose="the compiled engine (engine='numba')")
+    _register_where()
+    namespace = dict(function.__globals__)
+    for name, callee in _callees(function).items():
+        namespace[name] = compiled(callee)
+    copy = types.FunctionType(function.__code__, namespace, function.__name__, function.__defaults__,
+                              function.__closure__)
+    copy.__module__ = function.__module__
+    copy.__qualname__ = f"{function.__qualname__}_{_digest(function)}"
     options = getattr(function, "__hydrosleigh_jit__", _NJIT_OPTIONS)
-    return numba.njit(**options)(function)
+    return numba.njit(**options)(copy)

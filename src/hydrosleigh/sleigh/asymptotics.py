@@ -1,61 +1,108 @@
-"""Asymptotic data of the hydrodynamic Chaplygin sleigh (sections 3 and 4 of the reference paper)."""
+"""Asymptotic data of the hydrodynamic Chaplygin sleigh (sections 3 and 4 of [1]_).
+
+Every quantity is a kernel of :mod:`hydrosleigh.kernels.sleigh`
+(:func:`~hydrosleigh.kernels.sleigh.asymptotic_fields`), evaluated on the tensor divided by a power of two
+near its largest entry: the scale-free quantities are then those of the tensor at any scale, and ``D``,
+``E`` and the stability rate are scaled back (:func:`check_scale` refuses scales at which they are not
+representable).
+
+References
+----------
+.. [1] Yu. N. Fedorov and L. C. Garcia-Naranjo, "The hydrodynamic Chaplygin sleigh",
+   J. Phys. A: Math. Theor. 43 (2010) 434013, arXiv:1004.4484.
+"""
 
 from __future__ import annotations
 
+import math
 from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from .explicit import solution_constants
+from ..errors import InertiaError
+from ..kernels import sleigh as ks
 from .planar_inertia import PlanarInertia
-from .special import cosh_minus_cos_over_sinh
+
+__all__ = ["ASYMPTOTIC_NAMES", "Asymptotics", "asymptotic_data", "center_distance", "check_scale",
+           "has_invariant_measure", "limit_radius", "rotation_name"]
+
+# the order of hydrosleigh.kernels.sleigh.asymptotic_fields
+ASYMPTOTIC_NAMES = ("D", "E", "alpha", "beta", "c1", "c2", "radius", "center_y", "center_distance",
+                    "turning_angle", "loops", "limit_rotation", "stability_rate", "has_invariant_measure")
+
+
+def _fields(inertia: PlanarInertia) -> dict:
+    n = inertia.normalised
+    with np.errstate(divide="ignore", invalid="ignore"):
+        values = ks.asymptotic_fields(*(np.float64(v) for v in (n.J, n.L1, n.L2, n.M, n.Z)))
+    return dict(zip(ASYMPTOTIC_NAMES, values, strict=True))
+
+
+def _none(value) -> float | None:
+    return None if math.isnan(value) else float(value)
 
 
 def limit_radius(inertia: PlanarInertia) -> float | None:
-    """Radius of both limit circles, ``r = |L1 / Z|`` (eq. rad); ``None`` for ``Z = 0`` (straight lines).
-
-    It is ``|lim v1 / lim omega|`` along the line of equilibria ``L1 omega + Z v1 = 0``.
-    """
-    return abs(inertia.L1 / inertia.Z) if inertia.Z != 0.0 else None
+    """Radius of both limit circles, ``r = |L1 / Z|`` (eq. (18) of [1]_); ``None`` for ``Z = 0`` (straight
+    lines). It is ``|lim v1 / lim omega|`` along the line of equilibria ``L1 omega + Z v1 = 0``."""
+    return _none(_fields(inertia)["radius"])
 
 
 def center_distance(inertia: PlanarInertia) -> float | None:
-    """Distance between the centres of the two limit circles (Theorem 4.2, eq. E:distance_sqd).
+    """Distance between the centres of the two limit circles (Theorem 4.2, eq. (25) of [1]_).
 
     .. math::
         d^2 = \\frac{2\\pi D}{Z^2}\\,\\frac{\\alpha}{c_1^2+\\alpha^2}\\,
               \\frac{\\cosh(\\alpha\\pi) - \\cos(c_1\\pi)}{\\sinh(\\alpha\\pi)}
 
-    evaluated without overflow for large ``|alpha|`` (see
-    :func:`~hydrosleigh.sleigh.special.cosh_minus_cos_over_sinh`). Verified independently against the
-    numerical limit positions of the point C (``tests/sleigh/test_asymptotics.py``). ``None`` when
-    ``Z = 0``: the limit motions are then straight lines.
+    (:func:`~hydrosleigh.kernels.sleigh.center_distance`), without overflow for large ``|alpha|`` and with
+    ``|Z|`` dividing after the root. Verified independently against the numerical limit positions of the
+    point C (``tests/sleigh/test_asymptotics.py``). ``None`` when ``Z = 0``: the limit motions are then
+    straight lines.
     """
-    if inertia.Z == 0.0:
-        return None
-    k = solution_constants(inertia)
-    alpha, c1 = k["alpha"], k["c1"]
-    ratio = cosh_minus_cos_over_sinh(np.pi * alpha, np.pi * c1)  # same sign as alpha
-    # divide by |Z| after the square root: Z**2 underflows for |Z| < 1e-154 while d ~ 1/|Z| is representable
-    return float(np.sqrt(2.0 * np.pi * inertia.D * (alpha * ratio) / (c1**2 + alpha**2)) / abs(inertia.Z))
+    return _none(_fields(inertia)["center_distance"])
 
 
 def has_invariant_measure(inertia: PlanarInertia) -> bool:
-    """Smooth invariant measure of the reduced equations iff ``L1 = Z = 0`` (Proposition in section 3)."""
-    return inertia.L1 == 0.0 and inertia.Z == 0.0
+    """Smooth invariant measure of the reduced equations iff ``L1 = Z = 0`` (Proposition in section 3 of [1]_)."""
+    return bool(ks.has_invariant_measure(inertia.L1, inertia.Z))
 
 
-def rotation_name(omega: float) -> str | None:
-    if omega > 0.0:
+def check_scale(D, E, scale, name: str = "inertia") -> None:
+    """Refuse tensors at whose scale ``D ~ scale^2`` or ``E ~ scale^3`` is not representable in float64
+    (the motion is scale-free, these two numbers are not); ``D, E`` are those of the normalised tensor,
+    scalars or arrays.
+
+    Raises
+    ------
+    InertiaError
+        Naming ``name`` (with the index for arrays) and the scale.
+    """
+    D, E, scale = (np.asarray(v, dtype=np.float64) for v in (D, E, scale))
+    with np.errstate(over="ignore", under="ignore", invalid="ignore"):
+        big_D, big_E = D * scale * scale, E * scale * scale * scale
+        tiny = np.finfo(np.float64).tiny
+        bad = ~np.isfinite(big_D) | ~np.isfinite(big_E) | (big_D < tiny) | ((E != 0.0) & (np.abs(big_E) < tiny))
+    if np.any(bad):
+        i = int(np.argmax(np.ravel(bad)))
+        where = f"{name}[{i}]" if np.ndim(bad) else name
+        raise InertiaError(f"{where}: at the scale {float(np.ravel(scale)[i]):.3g} of its entries D (~ scale^2) or "
+                           "E (~ scale^3) of section 3 is not representable in float64; the motion does not depend "
+                           "on the scale: divide the tensor by a constant")
+
+
+def rotation_name(code) -> str | None:
+    """``"counterclockwise"`` for ``+1``, ``"clockwise"`` for ``-1``, ``None`` (straight lines) for 0."""
+    if code > 0.0:
         return "counterclockwise"
-    if omega < 0.0:
+    if code < 0.0:
         return "clockwise"
     return None
 
 
 @dataclass(frozen=True)
 class Asymptotics:
-    """The JSON contract of ``hydrosleigh asymptotics`` (DESIGN.md), as a frozen dataclass.
+    """The JSON contract of ``hydrosleigh asymptotics``, as a frozen dataclass.
 
     Quantities that are undefined are ``None``: ``alpha..c2`` when ``L1 = Z = 0``; ``radius``,
     ``center_distance``, ``center_point`` when ``Z = 0``; ``turning_angle`` and ``loops`` unless ``Z = 0``
@@ -103,26 +150,29 @@ class Asymptotics:
 
 
 def asymptotic_data(inertia: PlanarInertia) -> dict:
-    """The initial-data-free fields of :class:`Asymptotics`."""
-    k = solution_constants(inertia)
-    Z, L1 = inertia.Z, inertia.L1
-    none4 = {"alpha": None, "beta": None, "c1": None, "c2": None}
-    turning = loops = None
-    if Z == 0.0 and L1 != 0.0:
-        turning = abs(k["c1"]) * np.pi
-        loops = int(np.floor(turning / (2.0 * np.pi)))
+    """The initial-data-free fields of :class:`Asymptotics`.
+
+    Raises
+    ------
+    InertiaError
+        When ``D`` or ``E`` is not representable at the tensor's scale (:func:`check_scale`).
+    """
+    f = _fields(inertia)
+    scale = inertia.normalised.scale
+    check_scale(f["D"], f["E"], scale)
+    loops = _none(f["loops"])
+    centre = _none(f["center_y"])
     return dict(
         **inertia.as_dict(),
-        D=inertia.D,
-        E=inertia.E,
-        **(k if k is not None else none4),
-        radius=limit_radius(inertia),
-        center_point=(0.0, -L1 / Z) if Z != 0.0 else None,
-        center_distance=center_distance(inertia),
-        turning_angle=turning,
-        loops=loops,
-        limit_rotation=rotation_name(-Z),  # lim omega = A alpha with alpha = -D Z / E
-        past_rotation=rotation_name(Z),
-        stability_rate=inertia.E / inertia.D if k is not None else None,
-        has_invariant_measure=has_invariant_measure(inertia),
+        D=float(f["D"]) * scale**2,
+        E=float(f["E"]) * scale**3,
+        **{name: _none(f[name]) for name in ("alpha", "beta", "c1", "c2", "radius")},
+        center_point=(0.0, centre) if centre is not None else None,
+        center_distance=_none(f["center_distance"]),
+        turning_angle=_none(f["turning_angle"]),
+        loops=int(loops) if loops is not None else None,
+        limit_rotation=rotation_name(f["limit_rotation"]),
+        past_rotation=rotation_name(-f["limit_rotation"]),
+        stability_rate=None if math.isnan(f["stability_rate"]) else float(f["stability_rate"]) * scale,
+        has_invariant_measure=bool(f["has_invariant_measure"]),
     )

@@ -1,4 +1,11 @@
-"""The planar hydrodynamic Chaplygin sleigh: reduced equations, equilibria, explicit motion."""
+"""The planar hydrodynamic Chaplygin sleigh: reduced equations, equilibria, explicit motion (sections 3 and 4
+of [1]_).
+
+References
+----------
+.. [1] Yu. N. Fedorov and L. C. Garcia-Naranjo, "The hydrodynamic Chaplygin sleigh",
+   J. Phys. A: Math. Theor. 43 (2010) 434013, arXiv:1004.4484.
+"""
 
 from __future__ import annotations
 
@@ -13,12 +20,12 @@ from ..errors import HydrosleighError
 from .asymptotics import Asymptotics, asymptotic_data, has_invariant_measure
 from .explicit import TRANSITION, ExplicitSolution, explicit_solution
 from .planar_inertia import PlanarInertia
-from .trajectory import T_CUT, exact_configuration, exact_state
+from .trajectory import exact_state, limit_centres
 
 
 @dataclass(frozen=True)
 class PlanarSleigh:
-    """The reduced sleigh of section 3 of the reference paper for a total tensor ``inertia``.
+    """The reduced sleigh of section 3 of [1]_ for a total tensor ``inertia``.
 
     ``inertia`` is a :class:`PlanarInertia` or a symmetric positive-definite 3x3 matrix.
     """
@@ -31,7 +38,7 @@ class PlanarSleigh:
 
     # -- reduced equations ---------------------------------------------------------------------------
     def reduced_rhs(self, omega, v1):
-        """Eq. (E:Working_Hydro_Sleigh_Equations):
+        """Eq. (16) of [1]_:
 
         .. math::
             \\dot\\omega = \\tfrac1D (L_1\\omega + Zv_1)(L_2\\omega - Mv_1), \\qquad
@@ -50,7 +57,7 @@ class PlanarSleigh:
         return 0.5 * (I.J * omega**2 + I.M * v1**2 - 2.0 * I.L2 * omega * v1)
 
     def poisson_bracket(self, grad_f, grad_g, omega, v1):
-        """The bracket of the paper's Remark, from the gradients ``(dF/domega, dF/dv1)``:
+        """The bracket of the Remark in section 3 of [1]_, from the gradients ``(dF/domega, dF/dv1)``:
 
         .. math:: \\{F, G\\} = -\\tfrac1D (L_1\\omega + Zv_1)(F_\\omega G_{v_1} - F_{v_1} G_\\omega).
 
@@ -75,8 +82,8 @@ class PlanarSleigh:
     def equilibrium_eigenvalue(self, s) -> float:
         """The nonzero eigenvalue at ``s (-Z, L1)``: ``-s E / D``.
 
-        .. note:: **Discrepancy with the reference paper.** Proposition 3.2 states ``-s E``; the
-           linearisation of eq. (E:Working_Hydro_Sleigh_Equations) carries the factor ``1/D``, which the
+        .. note:: **Discrepancy with the reference paper.** Proposition 3.2 of [1]_ states ``-s E``; the
+           linearisation of eq. (16) carries the factor ``1/D``, which the
            paper's matrix drops, and its proof parametrises the line with the opposite sign
            (``v1 = -L1 s``, ``omega = Z s``) to its statement. With the statement's parametrisation the
            eigenvalue is ``-s E / D``: ``s > 0`` stable, as stated. Checked against the numerical
@@ -85,12 +92,12 @@ class PlanarSleigh:
         return -float(s) * self.inertia.E / self.inertia.D
 
     def has_invariant_measure(self) -> bool:
-        """Smooth invariant measure iff ``L1 = Z = 0`` (Proposition in section 3)."""
+        """Smooth invariant measure iff ``L1 = Z = 0`` (Proposition in section 3 of [1]_)."""
         return has_invariant_measure(self.inertia)
 
     # -- motion -------------------------------------------------------------------------------------
     def solution(self, omega0, v10, phi0: float = 0.0) -> ExplicitSolution:
-        """The explicit solution (eqs. sol, pars, phi's) through ``(omega0, v10)`` at ``t = 0``."""
+        """The explicit solution (eqs. (20)-(22) of [1]_) through ``(omega0, v10)`` at ``t = 0``."""
         return explicit_solution(
             self.inertia,
             finite_float(omega0, "omega0"),
@@ -98,12 +105,10 @@ class PlanarSleigh:
             finite_float(phi0, "phi0"),
         )
 
-    def engine(self):
-        """The generic EPS system of this sleigh (se(2), constraint ``v2 = 0``)."""
-        return self._engine
-
     @functools.cached_property
-    def _engine(self):
+    def eps_system(self):
+        """The generic EPS system of this sleigh (se(2), constraint ``v2 = 0``), which ``method="numeric"``
+        integrates."""
         from ..eps import EPSSystem
 
         return EPSSystem.planar_sleigh(self.inertia.matrix)
@@ -118,7 +123,7 @@ class PlanarSleigh:
         t = time_grid(t)
         x0, y0 = finite_float(x0, "x0"), finite_float(y0, "y0")
         if method == "numeric":
-            return self._engine.simulate(
+            return self.eps_system.simulate(
                 [finite_float(omega0, "omega0"), finite_float(v10, "v10"), 0.0], t,
                 orientation0=finite_float(phi0, "phi0"), position0=[x0, y0], **options,
             )
@@ -129,18 +134,18 @@ class PlanarSleigh:
         sol = self.solution(omega0, v10, phi0)
         omega, v1, phi, x, y = exact_state(sol, t, x0, y0)
         xi = np.stack([omega, v1, np.zeros_like(omega)], axis=1)
-        engine = self._engine
-        mu = engine.momentum(xi)
+        system = self.eps_system
+        mu = system.momentum(xi)
         return PlanarTrajectory(
-            t=t, xi=xi, mu=mu, multipliers=engine.multipliers(mu), orientation=phi,
+            t=t, xi=xi, mu=mu, multipliers=system.multipliers(mu), orientation=phi,
             position=np.stack([x, y], axis=1), energy=np.full(t.shape, sol.energy),
             constraint_residual=np.zeros((t.size, 1)), method="exact",
         )
 
     # -- asymptotic data ------------------------------------------------------------------------------
     def asymptotics(self, omega0=None, v10=None, phi0=0.0, x0=0.0, y0=0.0) -> Asymptotics:
-        """Asymptotic data (the JSON contract of DESIGN.md); with initial data also ``energy, A, sigma``,
-        the signed turning angle and the two limit centres in the plane (past, future)."""
+        """Asymptotic data (the JSON contract of ``hydrosleigh asymptotics``); with initial data also
+        ``energy, A, sigma``, the signed turning angle and the two limit centres in the plane (past, future)."""
         data = asymptotic_data(self.inertia)
         if (omega0 is None) != (v10 is None):
             raise HydrosleighError("asymptotics: give both omega0 and v10, or neither")
@@ -157,12 +162,5 @@ class PlanarSleigh:
 
     def _limit_centers(self, sol: ExplicitSolution, x0: float, y0: float):
         """Positions of C for ``t -> -inf`` and ``t -> +inf`` (the centres of the limit circles)."""
-        # T = A t + tau0 just past -T_CUT and +T_CUT, where C has stopped moving
-        past, future = (-(T_CUT + 1.0) - sol.tau0) / sol.A, (T_CUT + 1.0 - sol.tau0) / sol.A
-        phi, x, y = exact_configuration(sol, np.array([past, future]), x0, y0)
-        offset = -self.inertia.L1 / self.inertia.Z
-        centres = np.stack([x - offset * np.sin(phi), y + offset * np.cos(phi)], axis=1)
-        return tuple(tuple(float(v) for v in row) for row in centres)
-
-
-
+        centres = limit_centres(sol.arrays(x0, y0))[0]
+        return (float(centres[0]), float(centres[1])), (float(centres[2]), float(centres[3]))

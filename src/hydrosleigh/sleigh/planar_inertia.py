@@ -1,23 +1,44 @@
-"""The total inertia tensor of a planar sleigh in the paper's layout (section 3)."""
+"""The total inertia tensor of a planar sleigh in the layout of section 3 of the reference paper [1]_.
+
+References
+----------
+.. [1] Yu. N. Fedorov and L. C. Garcia-Naranjo, "The hydrodynamic Chaplygin sleigh",
+   J. Phys. A: Math. Theor. 43 (2010) 434013, arXiv:1004.4484.
+"""
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
 from .._validate import finite_float, symmetric_positive_definite
 from ..errors import InertiaError
+from ..kernels import sleigh as ks
+
+
+class Normalised(NamedTuple):
+    """The tensor divided by a power of two ``scale`` (:func:`~hydrosleigh.kernels.sleigh.tensor_scale`)."""
+
+    scale: float
+    J: float
+    L1: float
+    L2: float
+    M: float
+    N: float
+    Z: float
 
 
 @dataclass(frozen=True)
 class PlanarInertia:
-    """Total (body + fluid) inertia about the contact point P in blade axes.
+    """Total (body + fluid) inertia about the contact point P in blade axes (section 3 of [1]_).
 
     .. math::
         \\mathbb I = \\begin{pmatrix} J & -L_2 & L_1 \\\\ -L_2 & M & Z \\\\ L_1 & Z & N \\end{pmatrix}
 
-    in the (omega, v1, v2) order (section 3 of the reference paper). It must be symmetric positive
+    in the (omega, v1, v2) order. It must be symmetric positive
     definite. The classical sleigh has ``Z = 0``, ``M = N = m``, ``L1 = m a``, ``L2 = m b``.
     """
 
@@ -51,16 +72,23 @@ class PlanarInertia:
 
     @property
     def D(self) -> float:
-        """``D = M J - L2^2 = det(I) (I^-1)_33 > 0`` (after eq. E:Working_Hydro_Sleigh_Equations)."""
-        return self.M * self.J - self.L2**2
+        """``D = M J - L2^2`` (:func:`~hydrosleigh.kernels.sleigh.reduced_determinant`, after eq. (16) of [1]_)."""
+        return float(ks.reduced_determinant(self.J, self.L2, self.M))
 
     @property
     def E(self) -> float:
-        """``E = J Z^2 + 2 L1 L2 Z + M L1^2 = (Z, -L1, 0) I (Z, -L1, 0)^T >= 0`` (eq. E:def_E).
+        """``E = J Z^2 + 2 L1 L2 Z + M L1^2 >= 0`` (:func:`~hydrosleigh.kernels.sleigh.line_energy`, eq. (19)
+        of [1]_); zero exactly when ``L1 = Z = 0``."""
+        return float(ks.line_energy(self.J, self.L1, self.L2, self.M, self.Z))
 
-        Zero exactly when ``L1 = Z = 0``.
-        """
-        return self.J * self.Z**2 + 2.0 * self.L1 * self.L2 * self.Z + self.M * self.L1**2
+    @functools.cached_property
+    def normalised(self) -> Normalised:
+        """The components divided by :func:`~hydrosleigh.kernels.sleigh.tensor_scale` of the largest diagonal
+        entry: exact, and every closed form is homogeneous, so the motion computed from them is that of this
+        tensor at any scale."""
+        values = (self.J, self.L1, self.L2, self.M, self.N, self.Z)
+        scale = float(ks.tensor_scale(max(self.J, self.M, self.N)))
+        return Normalised(scale, *(v / scale for v in values))
 
     def as_dict(self) -> dict[str, float]:
         return {name: getattr(self, name) for name in ("J", "L1", "L2", "M", "N", "Z")}

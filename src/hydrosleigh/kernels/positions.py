@@ -1,0 +1,245 @@
+"""Positions of the sleigh in the plane: the quadrature of the point C (or of P for ``Z = 0``), as kernels.
+
+During a transition the point C of Proposition 4.1 of [1]_ moves with
+``dC/dT = scale sech T (cos phi, sin phi)`` (:func:`~hydrosleigh.kernels.sleigh.point_c`), and for ``Z = 0``
+the contact point P with ``dP/dT = (v1 / A) (cos phi, sin phi)``, eqs. (17), (20), (22) of [1]_. Both
+integrands are :func:`integrand`; beyond ``|T| = T_CUT`` C is frozen to machine precision.
+
+The quadrature is composite Gauss--Legendre (``GAUSS_ORDER`` nodes) on equal panels no wider than
+:func:`panel_width`. The small decisions (:func:`panel_width`, :func:`grid_layout`,
+:func:`grid_is_cheaper`, :func:`uniform`) are shared by both engines; :func:`grid_states` and
+:func:`limit_centres` are the compiled engine's one-pass loops over solutions (the NumPy engine runs the
+same quadrature vectorised in :mod:`hydrosleigh.sleigh.quadrature`). The loops take the fields of
+:class:`hydrosleigh.sleigh.records.SolutionArrays` in its declaration order.
+
+References
+----------
+.. [1] Yu. N. Fedorov and L. C. Garcia-Naranjo, "The hydrodynamic Chaplygin sleigh",
+   J. Phys. A: Math. Theor. 43 (2010) 434013, arXiv:1004.4484.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ._jit import jit, where
+from .sleigh import body_point, heading, heading_offset, point_c, unit_velocities
+
+T_CUT = 40.0  # sech(40) = 8.5e-18
+GAUSS_ORDER = 20
+MAX_PANEL_WIDTH = 1.5  # in T: half-width 0.75 against the poles of sech at +-i pi/2 (error ~4.4^-20)
+PHASE_PER_PANEL = 3.0  # radians of phi per panel at most (20 nodes resolve it to ~1e-15)
+GRID_RTOL = 16.0 * 2.220446049250313e-16  # a uniform grid to this relative rounding
+
+
+@jit
+def clamp(x):
+    """``x`` clamped to ``[-T_CUT, T_CUT]``."""
+    return np.minimum(np.maximum(x, -T_CUT), T_CUT)
+
+
+@jit
+def panel_width(alpha, sigma_c1):
+    """Largest panel width in ``T``: ``MAX_PANEL_WIDTH`` (the poles of ``sech`` at ``+-i pi/2``), and at most
+    ``PHASE_PER_PANEL`` radians of ``phi`` (``|phi'(T)| <= |alpha| + |c1|``)."""
+    return MAX_PANEL_WIDTH / np.maximum(1.0, MAX_PANEL_WIDTH * (np.abs(alpha) + np.abs(sigma_c1)) / PHASE_PER_PANEL)
+
+
+@jit
+def along_heading(weight, phi):
+    """``weight (cos phi, sin phi)``."""
+    return weight * np.cos(phi), weight * np.sin(phi)
+
+
+@jit
+def c_integrand(s, sigma_c1, alpha, offset):
+    """``dC/dT / scale = sech s (cos phi(s), sin phi(s))`` (:func:`~hydrosleigh.kernels.sleigh.point_c`)."""
+    phi, sech = heading(s, sigma_c1, alpha, offset)
+    return along_heading(sech, phi)
+
+
+@jit
+def integrand(s, sigma_c1, alpha, offset, line, beta, sigma_c2):
+    """:func:`c_integrand`, or where ``line`` (``Z = 0``) ``dP/dT = (v1 / A) (cos phi, sin phi)``, the
+    contact point P itself."""
+    phi, sech = heading(s, sigma_c1, alpha, offset)
+    weight = where(line, unit_velocities(alpha, beta, sigma_c1, sigma_c2, np.tanh(s), sech)[1], sech)
+    return along_heading(weight, phi)
+
+
+@jit
+def uniform(t):
+    """Whether the sorted 1-D grid ``t`` is equally spaced to rounding and contains ``t = 0`` in its span."""
+    m = t.size
+    if m < 2 or not (t[0] <= 0.0 <= t[m - 1]):
+        return False
+    step = (t[m - 1] - t[0]) / (m - 1)
+    deviation = np.max(np.abs(t[0] + np.arange(m) * step - t))
+    return deviation <= GRID_RTOL * max(-t[0], t[m - 1])
+
+
+@jit
+def grid_layout(ratio, intervals):
+    """``(group, split)`` of panels whose edges fall on a uniform grid: ``group`` sample intervals per panel,
+    or ``split`` panels per interval, for ``ratio`` = sample step in ``T`` / panel width. Both are floats
+    (``numpy.floor``/``ceil``, never integer conversions that overflow): a ``split`` beyond the integers is
+    reported as it is, and refused by :func:`grid_is_cheaper`."""
+    if ratio > 1.0:
+        return 1.0, np.ceil(ratio)
+    return max(min(np.floor(1.0 / max(ratio, 1e-300)), intervals), 1.0), 1.0
+
+
+@jit
+def grid_is_cheaper(intervals, group, split, span, width):
+    """Whether the panel-per-samples layout needs at most about twice the panels of the clamped general one
+    over ``span`` (in ``T``); false for a coarse grid over a long span."""
+    return intervals * split / group <= 2.0 * (np.ceil(span / width) + 1.0) + 8.0
+
+
+@jit
+def window_span(first, last, tau0):
+    """Length of the clamped window in ``T`` spanning ``first, last`` and ``tau0``."""
+    tau_c = clamp(tau0)
+    return np.maximum(clamp(last), tau_c) - np.minimum(clamp(first), tau_c)
+
+
+@jit
+def _legendre_at(group, degree):
+    """``P_k(-1 + 2 j / group)``, ``(degree + 1, group)``."""
+    out = np.empty((degree + 1, group))
+    for j in range(group):
+        x = -1.0 + 2.0 * j / group
+        out[0, j] = 1.0
+        if degree > 0:
+            out[1, j] = x
+        for k in range(1, degree):
+            out[k + 1, j] = ((2 * k + 1) * x * out[k, j] - k * out[k - 1, j]) / (k + 1)
+    return out
+
+
+@jit
+def _panel(lo, half, p, nodes, antiderivative_t, sigma_c1, alpha, offset, line, beta, sigma_c2, cx, cy):
+    """Antiderivative coefficients (scaled by ``half``) of both components on panel ``p``."""
+    K = nodes.size
+    centre = lo + half * (2.0 * p + 1.0)
+    cx[:] = 0.0
+    cy[:] = 0.0
+    for j in range(K):
+        fx, fy = integrand(centre + half * nodes[j], sigma_c1, alpha, offset, line, beta, sigma_c2)
+        for k in range(K + 1):
+            cx[k] += antiderivative_t[j, k] * fx
+            cy[k] += antiderivative_t[j, k] * fy
+    cx *= half
+    cy *= half
+
+
+@jit
+def _gauss(lo, hi, nodes, weights, sigma_c1, alpha, offset, line, beta, sigma_c2):
+    """``int_lo^hi`` of both components by one Gauss rule."""
+    part = 0.5 * (hi - lo)
+    sx, sy = 0.0, 0.0
+    for j in range(nodes.size):
+        fx, fy = integrand(lo + part + part * nodes[j], sigma_c1, alpha, offset, line, beta, sigma_c2)
+        sx += weights[j] * fx
+        sy += weights[j] * fy
+    return part * sx, part * sy
+
+
+@jit
+def _running_on_grid(lo, half, panels, group, split, m, nodes, antiderivative_t, sigma_c1, alpha, offset, line,
+                     beta, sigma_c2, x, y, starts_x, starts_y):
+    """The running integral from ``lo`` at the samples ``lo + k 2 half group / split`` into ``x, y`` ``(m,)``,
+    and at the panel edges into ``starts_x, starts_y``."""
+    K = nodes.size
+    cx, cy = np.empty(K + 1), np.empty(K + 1)
+    basis = _legendre_at(group, K)
+    run_x = run_y = 0.0
+    for p in range(panels):
+        starts_x[p], starts_y[p] = run_x, run_y
+        _panel(lo, half, p, nodes, antiderivative_t, sigma_c1, alpha, offset, line, beta, sigma_c2, cx, cy)
+        if group == 1:
+            if p % split == 0:
+                x[p // split], y[p // split] = run_x, run_y
+        else:
+            for j in range(group):
+                k = p * group + j
+                if k < m:
+                    sx, sy = run_x, run_y
+                    for q in range(K + 1):
+                        sx += cx[q] * basis[q, j]
+                        sy += cy[q] * basis[q, j]
+                    x[k], y[k] = sx, sy
+        for q in range(K + 1):
+            run_x += cx[q]
+            run_y += cy[q]
+    starts_x[panels], starts_y[panels] = run_x, run_y
+    if (panels * group) // split == m - 1:
+        x[m - 1], y[m - 1] = run_x, run_y
+
+
+@jit
+def grid_states(A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0, t, nodes, weights, antiderivative_t,
+                omega, v1, phi, x, y, skipped):
+    """Fill the ``(n, m)`` outputs for ``n`` transition solutions on the uniform grid ``t`` (``(m,)``), one
+    pass per solution; ``skipped[i]`` is set where the grid is too coarse for this path."""
+    n, m = omega.shape
+    for i in range(n):
+        sigma_c1, sigma_c2 = sigma[i] * c1[i], sigma[i] * c2[i]
+        width = panel_width(alpha[i], sigma_c1)
+        lo = A[i] * t[0] + tau0[i]
+        step_T = A[i] * ((t[m - 1] - t[0]) / (m - 1))
+        group, split = grid_layout(step_T / width, m - 1)
+        span = window_span(lo, A[i] * t[m - 1] + tau0[i], tau0[i])
+        skipped[i] = not grid_is_cheaper(m - 1, group, split, span, width)
+        if skipped[i]:
+            continue
+        group_i, split_i = int(group), int(split)
+        offset_phi = heading_offset(tau0[i], sigma_c1, alpha[i], phi0[i])
+        offset, scale = point_c(sigma[i], Z[i], L1[i], D[i])
+        line = Z[i] == 0.0
+        for k in range(m):
+            T = A[i] * t[k] + tau0[i]
+            phi[i, k], sech = heading(T, sigma_c1, alpha[i], offset_phi)
+            u_omega, u_v1 = unit_velocities(alpha[i], beta[i], sigma_c1, sigma_c2, np.tanh(T), sech)
+            omega[i, k], v1[i, k] = A[i] * u_omega, A[i] * u_v1
+        panels = -(-(m - 1) * split_i // group_i)
+        half = 0.5 * step_T * group_i / split_i
+        starts_x, starts_y = np.empty(panels + 1), np.empty(panels + 1)
+        _running_on_grid(lo, half, panels, group_i, split_i, m, nodes, antiderivative_t, sigma_c1, alpha[i],
+                         offset_phi, line, beta[i], sigma_c2, x[i], y[i], starts_x, starts_y)
+        # the running integral at tau0: its panel's left edge plus one Gauss rule to tau0
+        index = min(max(int(math.floor((tau0[i] - lo) / (2.0 * half))), 0), panels - 1)
+        edge = lo + 2.0 * half * index
+        gx, gy = _gauss(edge, tau0[i], nodes, weights, sigma_c1, alpha[i], offset_phi, line, beta[i], sigma_c2)
+        tau_x, tau_y = starts_x[index] + gx, starts_y[index] + gy
+        cx0, cy0 = body_point(x0[i], y0[i], phi0[i], offset)
+        for k in range(m):
+            x[i, k], y[i, k] = body_point(scale * (x[i, k] - tau_x) + cx0, scale * (y[i, k] - tau_y) + cy0,
+                                          phi[i, k], -offset)
+
+
+@jit
+def limit_centres(A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0, nodes, weights, out):
+    """The point C as ``T -> -inf`` and ``+inf`` for transition solutions with ``Z != 0``: ``out`` ``(n, 4)``
+    gets ``past_x, past_y, future_x, future_y`` (C frozen beyond ``T_CUT``; Proposition 4.1 of [1]_)."""
+    for i in range(A.size):
+        sigma_c1 = sigma[i] * c1[i]
+        width = panel_width(alpha[i], sigma_c1)
+        offset_phi = heading_offset(tau0[i], sigma_c1, alpha[i], phi0[i])
+        offset, scale = point_c(sigma[i], Z[i], L1[i], D[i])
+        cx0, cy0 = body_point(x0[i], y0[i], phi0[i], offset)
+        start = clamp(tau0[i])
+        for side in range(2):
+            end = -T_CUT if side == 0 else T_CUT
+            panels = max(int(math.ceil(abs(end - start) / width)), 1)
+            step = (end - start) / panels
+            sx, sy = 0.0, 0.0
+            for p in range(panels):
+                gx, gy = _gauss(start + p * step, start + (p + 1) * step, nodes, weights, sigma_c1, alpha[i],
+                                offset_phi, False, beta[i], sigma[i] * c2[i])
+                sx += gx
+                sy += gy
+            out[i, 2 * side] = cx0 + scale * sx
+            out[i, 2 * side + 1] = cy0 + scale * sy

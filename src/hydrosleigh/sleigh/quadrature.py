@@ -1,0 +1,173 @@
+"""The NumPy engine's quadrature of the point C (or P), vectorised over many solutions.
+
+Composite Gauss--Legendre (:data:`~hydrosleigh.kernels.positions.GAUSS_ORDER` = 20 nodes) in ``T`` on equal
+panels no wider than :func:`~hydrosleigh.kernels.positions.panel_width`. On each panel the integrand's
+interpolating polynomial at the nodes is integrated exactly (its antiderivative in the Legendre basis), so
+the running integral at any sample costs one polynomial evaluation, not a fresh quadrature: the integrand
+(:func:`~hydrosleigh.kernels.positions.integrand`) is evaluated at ``panels x GAUSS_ORDER`` nodes however
+many samples are asked for. On a uniform time grid spanning ``t = 0`` the panel edges fall on the samples,
+so every sample has the same local coordinate and the evaluation is one small matrix product
+(:func:`running_integral_grid`); other grids use clamped panels over the samples' span
+(:func:`running_integral_general`).
+"""
+
+from __future__ import annotations
+
+import functools
+
+import numpy as np
+
+from ..kernels import positions as kp
+
+NODES, WEIGHTS = np.polynomial.legendre.leggauss(kp.GAUSS_ORDER)
+
+
+def _antiderivative_matrix(nodes: np.ndarray, weights: np.ndarray) -> np.ndarray:
+    """Matrix ``Q`` (``(K+1) x K``): values at the ``K`` Gauss nodes on ``[-1, 1]`` -> Legendre
+    coefficients of the antiderivative ``int_{-1}^x`` of their interpolating polynomial."""
+    order = nodes.size
+    vander = np.polynomial.legendre.legvander(nodes, order - 1)  # (K, K): P_k(x_j)
+    to_coefficients = (np.arange(order) + 0.5)[:, None] * (vander * weights[:, None]).T  # discrete orthogonality
+    integrate = np.stack(
+        [np.polynomial.legendre.legint(np.eye(order)[k], lbnd=-1.0) for k in range(order)], axis=1
+    )  # (K+1, K)
+    return integrate @ to_coefficients
+
+
+ANTIDERIVATIVE_T = np.ascontiguousarray(_antiderivative_matrix(NODES, WEIGHTS).T)
+# with a last column of row sums: the antiderivative at +1 (P_k(1) = 1)
+_ANTIDERIVATIVE_TOTAL = np.concatenate([ANTIDERIVATIVE_T, ANTIDERIVATIVE_T.sum(axis=1, keepdims=True)], axis=1)
+
+
+def _legendre_values(x: np.ndarray, degree: int) -> np.ndarray:
+    """``P_0(x) .. P_degree(x)`` stacked on a new last axis (three-term recurrence)."""
+    out = np.empty(x.shape + (degree + 1,))
+    out[..., 0] = 1.0
+    out[..., 1] = x
+    for k in range(1, degree):
+        out[..., k + 1] = ((2 * k + 1) * x * out[..., k] - k * out[..., k - 1]) / (k + 1)
+    return out
+
+
+@functools.lru_cache(maxsize=64)
+def _group_basis_T(group: int) -> np.ndarray:
+    """``P_k`` at the local coordinates ``-1 + 2 j / group`` of the samples inside a panel, ``(K + 1, g)``."""
+    basis = np.ascontiguousarray(_legendre_values(-1.0 + 2.0 * np.arange(group) / group, kp.GAUSS_ORDER).T)
+    basis.flags.writeable = False
+    return basis
+
+
+class Integrand:
+    """:func:`~hydrosleigh.kernels.positions.integrand` of ``n`` solutions, parameters ``(n,)``, called on
+    nodes ``(n, P, K)``; returns both components stacked, ``(2, n, P, K)``."""
+
+    def __init__(self, sigma_c1, alpha, offset_phi, line, beta, sigma_c2):
+        k3 = lambda a: np.asarray(a)[:, None, None]  # noqa: E731 - (n,) parameters against (n, P, K) nodes
+        self.args = tuple(k3(a) for a in (sigma_c1, alpha, offset_phi, line, beta, sigma_c2))
+        self.any_line = bool(np.any(line))
+        self.widths = kp.panel_width(alpha, sigma_c1)
+
+    def __call__(self, s):
+        if self.any_line:
+            return np.stack(kp.integrand(s, *self.args))
+        return np.stack(kp.c_integrand(s, *self.args[:3]))
+
+
+def _panel_coefficients(integrand, lo, half, panels: int, extra=None):
+    """Antiderivative coefficients on equal panels ``[lo + 2 p h, lo + 2 (p + 1) h]`` of each solution.
+
+    Returns ``(coefficients, starts, centres, extra_values)``: ``coefficients`` ``(2, n, P, K + 1)`` are the
+    Legendre coefficients (in the panel's local coordinate, scaled by ``h``) of ``int_{left edge}^s`` of
+    the two integrand components; ``starts`` ``(2, n, P + 1)`` the running integral from ``lo`` at the
+    edges; ``extra_values`` ``(2, n, K)`` the integrand at the optional ``extra`` nodes ``(n, K)``,
+    evaluated in the same call.
+    """
+    n, K = lo.shape[0], NODES.size
+    centres = lo[:, None] + half[:, None] * (2.0 * np.arange(panels) + 1.0)  # (n, P)
+    nodes = np.empty((n, panels + (extra is not None), K))
+    np.add(centres[:, :, None], half[:, None, None] * NODES, out=nodes[:, :panels])
+    if extra is not None:
+        nodes[:, panels] = extra
+    values = integrand(nodes)  # (2, n, P [+ 1], K)
+    extra_values = values[:, :, panels, :] if extra is not None else None
+    # one product gives the antiderivative's coefficients and, in the last column, its value at +1
+    flat = values[:, :, :panels, :].reshape(-1, K) @ _ANTIDERIVATIVE_TOTAL  # (2 n P, K + 2)
+    flat = flat.reshape(2, n, panels, K + 2)
+    flat *= half[None, :, None, None]
+    coefficients = flat[..., :K + 1]
+    starts = np.zeros((2, n, panels + 1))
+    flat[..., K + 1].cumsum(axis=2, out=starts[:, :, 1:])
+    return coefficients, starts, centres, extra_values
+
+
+def _evaluate_running(coefficients, starts, centres, half, points, panels):
+    """The running integral at arbitrary ``points`` ``(n, r)`` inside the panels: ``(2, n, r)``."""
+    n = points.shape[0]
+    lo = centres[:, :1] - half[:, None]
+    safe_half = np.where(half > 0.0, half, 1.0)[:, None]
+    index = np.clip(np.floor((points - lo) / (2.0 * safe_half)), 0, panels - 1).astype(np.int64)
+    local = np.clip((points - np.take_along_axis(centres, index, axis=1)) / safe_half, -1.0, 1.0)
+    basis = _legendre_values(local, kp.GAUSS_ORDER)  # (n, r, K + 1)
+    rows = np.arange(n)[:, None]
+    picked = coefficients[:, rows, index]  # (2, n, r, K + 1)
+    return starts[:, rows, index] + np.einsum("nrk,cnrk->cnr", basis, picked)
+
+
+def running_integral_general(integrand, T, tau):
+    """``int_{tau_i}^{T_ik} integrand_i(s) ds`` (two components, ``(2, n, m)``) for any samples.
+
+    ``T`` ``(n, m)`` and ``tau`` ``(n,)`` are already clamped to ``[-T_CUT, T_CUT]``.
+    """
+    lo = np.minimum(np.min(T, axis=1), tau)
+    hi = np.maximum(np.max(T, axis=1), tau)
+    panels = int(np.max(np.maximum(np.ceil((hi - lo) / integrand.widths), 1.0)))
+    half = (hi - lo) / (2.0 * panels)
+    coefficients, starts, centres, _ = _panel_coefficients(integrand, lo, half, panels)
+    running = _evaluate_running(coefficients, starts, centres, half, np.concatenate([T, tau[:, None]], 1),
+                                panels)
+    return running[:, :, :-1] - running[:, :, -1:]
+
+
+def grid_plan(A, tau0, t, widths):
+    """``(group, split)`` of the panel-per-samples path when ``t`` is uniform and that path is not much
+    dearer than the clamped general one for every solution; else ``None``. One layout serves all: the
+    finest any solution needs."""
+    if t.ndim != 1 or not kp.uniform(t):
+        return None
+    m = t.shape[-1]
+    first, last = float(t[0]), float(t[-1])
+    ratio = A * ((last - first) / (m - 1)) / widths
+    group, split = kp.grid_layout(float(ratio.max()), float(m - 1))
+    span = kp.window_span(A * first + tau0, A * last + tau0, tau0)
+    general = float((span / widths).max())
+    if not kp.grid_is_cheaper(m - 1.0, group, split, general, 1.0):
+        return None
+    return int(group), int(split)
+
+
+def running_integral_grid(integrand, T0, step_T, tau, m: int, group: int, split: int):
+    """The running integral ``(2, n, m)`` from ``tau`` at the samples ``T0 + k step_T`` of a uniform grid.
+
+    Panel edges fall on the samples (``group`` intervals per panel, or ``split`` panels per interval), so
+    all samples share the same local coordinates and the evaluation is one small matrix product.
+    """
+    n = T0.shape[0]
+    panels = -(-(m - 1) * split // group)
+    half = 0.5 * step_T * group / split
+    # tau: the running integral at its panel's left edge plus one Gauss rule from that edge to tau,
+    # whose nodes join the panels' in one evaluation of the integrand
+    index = np.minimum(np.maximum(np.floor((tau - T0) / (2.0 * half)), 0.0), panels - 1).astype(np.int64)
+    edge = T0 + 2.0 * half * index
+    part = 0.5 * (tau - edge)
+    extra = (edge + part)[:, None] + part[:, None] * NODES  # (n, K)
+    coefficients, starts, centres, extra_values = _panel_coefficients(integrand, T0, half, panels, extra)
+    if group == 1:
+        at_samples = starts[:, :, ::split][:, :, :m]
+    else:
+        grid = np.empty((2, n, panels + 1, group))  # sample p * group + j at [p, j]; the last at [panels, 0]
+        np.matmul(coefficients, _group_basis_T(group), out=grid[:, :, :panels])
+        grid[:, :, :panels] += starts[:, :, :-1, None]
+        grid[:, :, panels, 0] = starts[:, :, -1]
+        at_samples = grid.reshape(2, n, -1)[:, :, :m]
+    at_tau = starts[:, np.arange(n), index] + part * (extra_values @ WEIGHTS)
+    return at_samples - at_tau[:, :, None]

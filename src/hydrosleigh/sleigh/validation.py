@@ -1,0 +1,211 @@
+"""Validation of many planar tensors and initial data at once (the batch API's boundary).
+
+The criteria are those of :class:`~hydrosleigh.sleigh.planar_inertia.PlanarInertia` and of the single-case
+API: entries finite and at most :data:`hydrosleigh._validate.MAX_MAGNITUDE` in magnitude, symmetric to
+``1e-10`` of the largest entry, positive definite with ``lambda_min > 1e-10 lambda_max``; errors name the
+offending index. The tensors are returned divided by a power of two near their largest entry
+(:func:`~hydrosleigh.kernels.sleigh.tensor_scale`), exactly, so that no product of entries overflows.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .._validate import MAX_MAGNITUDE, TOO_LARGE
+from ..errors import HydrosleighError, InertiaError
+from ..kernels import sleigh as ks
+from ..kernels._jit import compiled, jit
+from ..kernels.sleigh import line_energy, reduced_determinant
+
+__all__ = ["NormalisedTensors", "per_case", "tensors"]
+
+SPD_RTOL = 1e-10  # as hydrosleigh._validate.symmetric_positive_definite
+BLOCK = 16384  # rows per block: temporaries stay in cache
+_LOWER, _UPPER = [3, 6, 7], [1, 2, 5]  # flat indices of the entries below and above the diagonal
+TINY = 2.2250738585072014e-308
+OK, NOT_FINITE, TOO_BIG, ASYMMETRIC, DOUBTFUL = 0, 1, 2, 3, 4  # statuses of tensor_rows
+
+
+@jit
+def is_asymmetric(asymmetry, largest, rtol):
+    """The symmetry criterion: ``max |I - I^T| > rtol max |I|``."""
+    return asymmetry > rtol * np.maximum(largest, TINY)
+
+
+@jit
+def sylvester_clear(J, M, N, D, E, rtol):
+    """Sylvester's criterion with margin: ``J > 0``, ``D > 0`` and ``det I = N D - E > 1e3 rtol trace^3``,
+    which implies ``lambda_min / lambda_max > rtol`` (``lambda_min >= det / trace^2``)."""
+    trace = J + M + N
+    return (J > 0.0) & (D > 0.0) & (N * D - E > (1e3 * rtol) * (trace * trace * trace))
+
+
+@jit
+def tensor_rows(f, rtol, bound, J, L1, L2, M, N, Z, status):
+    """The compiled engine's one pass over the rows ``f`` ``(n, 9)``: the symmetrised components into
+    ``J .. Z`` and a status per row, :data:`OK` only when the row passes every check at unit scale (else the
+    NumPy checks run and name the row, or clear it by its eigenvalues)."""
+    for i in range(f.shape[0]):
+        largest = 0.0
+        status[i] = OK
+        for k in range(9):
+            if not np.isfinite(f[i, k]):
+                status[i] = NOT_FINITE
+            largest = max(largest, abs(f[i, k]))
+        asymmetry = max(abs(f[i, 1] - f[i, 3]), abs(f[i, 2] - f[i, 6]), abs(f[i, 5] - f[i, 7]))
+        if status[i] != OK or largest > bound or is_asymmetric(asymmetry, largest, rtol):
+            status[i] = DOUBTFUL
+            continue
+        J[i], M[i], N[i] = f[i, 0], f[i, 4], f[i, 8]
+        L1[i], L2[i], Z[i] = 0.5 * (f[i, 2] + f[i, 6]), -0.5 * (f[i, 1] + f[i, 3]), 0.5 * (f[i, 5] + f[i, 7])
+        diagonal = max(J[i], M[i], N[i])
+        if not (diagonal >= 2.0**-64 and diagonal <= 2.0**64) or not sylvester_clear(
+                J[i], M[i], N[i], reduced_determinant(J[i], L2[i], M[i]),
+                line_energy(J[i], L1[i], L2[i], M[i], Z[i]), rtol):
+            status[i] = DOUBTFUL
+
+
+class NormalisedTensors:
+    """``J, L1, L2, M, N, Z`` (``(n,)`` each) of the symmetrised tensors divided by ``scale`` (``(n,)``),
+    :func:`~hydrosleigh.kernels.sleigh.tensor_scale` of the largest diagonal entry; ``unit`` when every
+    scale is 1."""
+
+    NAMES = ("J", "L1", "L2", "M", "N", "Z")
+
+    def __init__(self, n: int, buffer: np.ndarray | None = None):
+        buffer = np.empty((6, n)) if buffer is None else buffer
+        for name, row in zip(self.NAMES, buffer, strict=True):
+            setattr(self, name, row)
+        self.scale = np.empty(n)
+        self.unit = True
+
+    def fill(self, f: np.ndarray, block: slice) -> None:
+        """Normalise the rows ``f`` into ``block``."""
+        diagonal = np.maximum(np.maximum(f[:, 0], f[:, 4]), f[:, 8])
+        scale = ks.tensor_scale(diagonal)
+        self.scale[block] = scale
+        if np.any(scale != 1.0):
+            self.unit = False
+            f = f / scale[:, None]
+        self.J[block], self.M[block], self.N[block] = f[:, 0], f[:, 4], f[:, 8]
+        np.multiply(f[:, 2] + f[:, 6], 0.5, out=self.L1[block])
+        np.multiply(f[:, 1] + f[:, 3], -0.5, out=self.L2[block])
+        np.multiply(f[:, 5] + f[:, 7], 0.5, out=self.Z[block])
+
+    def __len__(self) -> int:
+        return self.J.shape[0]
+
+    def components(self) -> dict[str, np.ndarray]:
+        """The components at the tensors' own scale (the arrays themselves at unit scale)."""
+        if self.unit:
+            return {name: getattr(self, name) for name in self.NAMES}
+        return {name: getattr(self, name) * self.scale for name in self.NAMES}
+
+
+def flat_tensors(inertias) -> np.ndarray:
+    """``inertias`` as ``(n, 9)`` float64 rows (shape checked, nothing else)."""
+    try:
+        m = np.asarray(inertias, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise InertiaError("inertias must be an (n, 3, 3) array of numbers") from exc
+    if m.ndim != 3 or m.shape[1:] != (3, 3) or m.shape[0] == 0:
+        raise InertiaError(f"inertias must have shape (n, 3, 3) with n >= 1, got {m.shape}")
+    return np.ascontiguousarray(m).reshape(-1, 9)
+
+
+def blocks(n: int):
+    for start in range(0, n, BLOCK):
+        yield slice(start, min(start + BLOCK, n))
+
+
+def _reject(bad: np.ndarray, start: int, message: str) -> None:
+    if np.any(bad):
+        raise InertiaError(message.format(start + int(np.argmax(bad))))
+
+
+def check_entries(f: np.ndarray, start: int = 0) -> None:
+    """Finite, at most ``MAX_MAGNITUDE``, and symmetric to ``1e-10`` of the row's largest entry."""
+    total = float(np.abs(f).sum())
+    if not math.isfinite(total) or total > MAX_MAGNITUDE:  # a NaN, an infinity or a large entry: find the row
+        _reject(~np.isfinite(f).all(axis=1), start, "inertias[{}] must be finite")
+        _reject((np.abs(f) > MAX_MAGNITUDE).any(axis=1), start, "inertias[{}] " + TOO_LARGE)
+    lower, upper = f[:, _LOWER], f[:, _UPPER]
+    if np.array_equal(lower, upper):
+        return
+    asymmetry = np.abs(lower - upper).max(axis=1)
+    _reject(is_asymmetric(asymmetry, np.abs(f).max(axis=1), SPD_RTOL), start, "inertias[{}] is not symmetric")
+
+
+def check_definite(f: np.ndarray, start: int, J, M, N, D, E) -> None:
+    """Positive definite as :meth:`PlanarInertia.from_matrix` requires, from the normalised ``J, M, N, D, E``.
+
+    The Sylvester test (``J > 0``, ``D > 0``, ``det = N D - E > 0``, with
+    ``lambda_min / lambda_max >= det / trace^3``) clears the well-conditioned rows; eigenvalues are computed
+    only for the doubtful ones."""
+    clear = sylvester_clear(J, M, N, D, E, SPD_RTOL)
+    if clear.all():
+        return
+    doubtful = np.flatnonzero(~clear)
+    rows = f[doubtful]
+    m = (rows / np.abs(rows).max(axis=1, keepdims=True).clip(min=np.finfo(float).tiny)).reshape(-1, 3, 3)
+    eig = np.linalg.eigvalsh(0.5 * (m + m.transpose(0, 2, 1)))
+    bad = (eig[:, 0] <= SPD_RTOL * np.maximum(eig[:, -1], 0.0)) | (eig[:, 0] <= 0.0)
+    if np.any(bad):
+        k = int(np.argmax(bad))
+        raise InertiaError(f"inertias[{start + int(doubtful[k])}] is not positive definite "
+                           f"(smallest eigenvalue {eig[k, 0] * np.abs(rows[k]).max():.6g})")
+
+
+def tensors(inertias, engine: str = "numpy", per_block=None, buffer=None) -> NormalisedTensors:
+    """Validate ``(n, 3, 3)`` tensors (or their :func:`flat_tensors` rows) and return them normalised.
+
+    ``engine="numba"`` runs the checks in one compiled pass (:func:`tensor_rows`) and the NumPy checks only
+    when a row needs them. ``per_block(block, t)``, if given, is called on each validated block of the
+    NumPy pass while it is in cache and returns the normalised ``D, E`` of the block for the definiteness
+    check. ``buffer`` (``(6, n)``) receives ``J .. Z``.
+
+    Raises
+    ------
+    InertiaError
+        Naming the first offending index.
+    """
+    f = inertias if isinstance(inertias, np.ndarray) and inertias.ndim == 2 else flat_tensors(inertias)
+    t = NormalisedTensors(f.shape[0], buffer)
+    if engine == "numba":
+        status = np.empty(f.shape[0], dtype=np.int8)
+        compiled(tensor_rows)(f, SPD_RTOL, MAX_MAGNITUDE, t.J, t.L1, t.L2, t.M, t.N, t.Z, status)
+        if not status.any():
+            t.scale.fill(1.0)
+            return t
+    for block in blocks(f.shape[0]):
+        rows = f[block]
+        check_entries(rows, block.start)
+        t.fill(rows, block)
+        J, L2, M = t.J[block], t.L2[block], t.M[block]
+        if per_block is not None:
+            D, E = per_block(block, t)
+        else:
+            D, E = reduced_determinant(J, L2, M), line_energy(J, t.L1[block], L2, M, t.Z[block])
+        check_definite(rows, block.start, J, M, t.N[block], D, E)
+    return t
+
+
+def per_case(value, n: int, name: str) -> np.ndarray:
+    """A scalar or an ``(n,)`` array of finite floats of magnitude at most ``MAX_MAGNITUDE`` (as the
+    single-case API takes them), broadcast to ``(n,)``."""
+    try:
+        array = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise HydrosleighError(f"{name} must be a number or an array of {n} numbers") from exc
+    if array.ndim > 1 or (array.ndim == 1 and array.shape[0] != n):
+        raise HydrosleighError(f"{name} must be a number or have shape ({n},), got shape {array.shape}")
+    array = np.broadcast_to(array, (n,))
+    bad = ~np.isfinite(array)
+    if np.any(bad):
+        raise HydrosleighError(f"{name}[{int(np.argmax(bad))}] must be finite")
+    large = np.abs(array) > MAX_MAGNITUDE
+    if np.any(large):
+        raise HydrosleighError(f"{name}[{int(np.argmax(large))}] {TOO_LARGE}, got {array[np.argmax(large)]:g}")
+    return array.copy()
