@@ -166,3 +166,23 @@ def test_batch_trajectories_agree_across_engines(span):
     tol = 1e-12 * np.maximum(path, np.minimum(radius, 1e12)) + 4 * np.finfo(float).eps * np.abs(slow.phi) * radius
     for name in ("x", "y"):
         assert np.all(np.abs(getattr(fast, name) - getattr(slow, name)) <= tol), name
+
+
+def test_auto_does_not_import_numba_for_small_work():
+    """Below AUTO_NUMBA_WORK elements engine="auto" runs NumPy without importing numba."""
+    import os
+    import subprocess
+    import sys
+
+    import hydrosleigh
+
+    root = os.path.dirname(os.path.dirname(hydrosleigh.__file__))
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([root, os.environ.get("PYTHONPATH", "")])}
+    code = ("import sys, numpy as np, hydrosleigh as hs\n"
+            "from hydrosleigh import batch\n"
+            "I = hs.PlanarInertia(J=5.0, L1=1.5, L2=0.9, M=6.1, N=14.2, Z=4.4)\n"
+            "hs.PlanarSleigh(I).trajectory(0.3, -1.0, np.linspace(-40.0, 40.0, 1001))\n"
+            "batch.trajectories(np.array([I.matrix] * 50), 0.3, -1.0, np.linspace(-5.0, 5.0, 201))\n"
+            "batch.asymptotics(np.array([I.matrix] * 1000), [0.3] * 1000, [-1.0] * 1000)\n"
+            "assert 'numba' not in sys.modules\n")
+    subprocess.run([sys.executable, "-c", code], check=True, env=env)

@@ -125,9 +125,12 @@ def test_long_uniform_grids_at_huge_times(engine):
 
 
 def test_times_beyond_float64_are_refused():
+    """Refused by the time grid's bound, or (past it) by the check that every output is finite."""
     I = PlanarInertia(**BASE).matrix
-    with pytest.raises(HydrosleighError, match="not representable"):
+    with pytest.raises(HydrosleighError, match="t must be at most|not representable"):
         batch.trajectories(I[None], 3e40, 0.0, [0.0, 1e300])
+    run = batch.trajectories(I[None], 1e50, 0.0, [-1e50, 0.0, 1e50])
+    assert np.all(np.isfinite(run.phi)) and np.all(np.isfinite(run.x))
 
 
 def test_output_size_is_checked_before_computing():

@@ -1,4 +1,10 @@
-"""The planar hydrodynamic Chaplygin sleigh (sections 3 and 4 of the reference paper)."""
+"""The planar hydrodynamic Chaplygin sleigh (sections 3 and 4 of [1]_).
+
+References
+----------
+.. [1] Yu. N. Fedorov and L. C. Garcia-Naranjo, "The hydrodynamic Chaplygin sleigh",
+   J. Phys. A: Math. Theor. 43 (2010) 434013, arXiv:1004.4484.
+"""
 
 from .asymptotics import Asymptotics, center_distance, limit_radius
 from .explicit import ExplicitSolution, explicit_solution, solution_constants

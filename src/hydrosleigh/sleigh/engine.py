@@ -4,14 +4,19 @@
 ``"numpy"`` calls them on arrays, ``"numba"`` runs their compiled versions (the optional extra ``[fast]``;
 compiled once, then cached on disk). The results agree to rounding (``tests/test_kernels_engines.py``).
 
-The auto rule: ``"auto"`` is ``"numba"`` when the work -- trajectory samples times cases, or asymptotic
-records -- is at least :data:`AUTO_NUMBA_WORK` and numba is installed, else ``"numpy"``. Below the
-threshold numba is not even imported: its import and the loading of the cached kernels take about 0.5 s,
-more than the NumPy engine needs for that much work. The threshold was measured on a 2-core Xeon
-(``benchmarks/bench_exact.py``, ``benchmarks/bench_batch.py``).
+The auto rule: ``"auto"`` is ``"numba"`` when numba is installed and either it is already imported in this
+process or the work -- trajectory samples times cases, or asymptotic records -- is at least
+:data:`AUTO_NUMBA_WORK`; else ``"numpy"``. Once loaded, the compiled kernels are faster than the NumPy ones
+at every size measured (one trajectory of 50 samples: 84 us against 194 us; 100 asymptotic records: 20 us
+against 100 us), but importing numba and loading the cached kernels costs 0.5 to 3 s, which only a call of
+about a million elements repays (10,000 trajectories of 201 samples save about 0.6 s). So below the
+threshold ``"auto"`` never imports numba (``tests/test_kernels_engines.py``). Measured on a shared 2-core
+Xeon with the cases of ``benchmarks/bench_exact.py`` and ``benchmarks/bench_batch.py`` at smaller sizes.
 """
 
 from __future__ import annotations
+
+import sys
 
 import numpy as np
 
@@ -21,7 +26,7 @@ from ..kernels._jit import compiled, numba_available
 __all__ = ["AUTO_NUMBA_WORK", "ENGINES", "evaluate", "select_engine"]
 
 ENGINES = ("auto", "numpy", "numba")
-AUTO_NUMBA_WORK = 20_000
+AUTO_NUMBA_WORK = 1_000_000
 
 
 def select_engine(engine: str, work: int) -> str:
@@ -37,7 +42,8 @@ def select_engine(engine: str, work: int) -> str:
     if engine not in ENGINES:
         raise HydrosleighError(f"engine must be 'auto', 'numpy' or 'numba', got {engine!r}")
     if engine == "auto":
-        return "numba" if work >= AUTO_NUMBA_WORK and numba_available() else "numpy"
+        wanted = "numba" in sys.modules or work >= AUTO_NUMBA_WORK
+        return "numba" if wanted and numba_available() else "numpy"
     if engine == "numba" and not numba_available():
         from .._optional import import_optional
 

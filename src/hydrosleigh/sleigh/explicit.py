@@ -125,8 +125,9 @@ class ExplicitSolution:
     def arrays(self, x0: float = 0.0, y0: float = 0.0) -> SolutionArrays:
         """This transition as a batch of one (with the normalised ``Z, L1, D``)."""
         n = self.inertia.normalised
-        return SolutionArrays(self.A, self.tau0, self.sigma, self.alpha, self.beta, self.c1, self.c2, n.Z, n.L1,
-                              ks.reduced_determinant(n.J, n.L2, n.M), self.phi0, x0, y0)
+        values = np.array([self.A, self.tau0, self.sigma, self.alpha, self.beta, self.c1, self.c2, n.Z, n.L1,
+                           ks.reduced_determinant(n.J, n.L2, n.M), self.phi0, x0, y0], dtype=np.float64)
+        return SolutionArrays(*values[:, None])
 
 
 def explicit_solution(inertia: PlanarInertia, omega0: float, v10: float, phi0: float = 0.0) -> ExplicitSolution:

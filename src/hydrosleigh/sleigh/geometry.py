@@ -1,4 +1,10 @@
-"""Sleighs described by their geometry: a rigid body plus the added inertia of its shape."""
+"""Sleighs described by their geometry: a rigid body plus the added inertia of its shape (section 3 of [1]_).
+
+References
+----------
+.. [1] Yu. N. Fedorov and L. C. Garcia-Naranjo, "The hydrodynamic Chaplygin sleigh",
+   J. Phys. A: Math. Theor. 43 (2010) 434013, arXiv:1004.4484.
+"""
 
 from __future__ import annotations
 
@@ -49,7 +55,7 @@ class RigidSleigh:
             raise ShapeError(f"shape: a planar sleigh needs a 2D shape, got {type(self.shape).__name__}")
 
     def body_inertia(self) -> np.ndarray:
-        """The body's tensor about P (eq. E:Inertia_Matrices_2D of the reference paper)."""
+        """The body's tensor about P (eq. (7) of [1]_)."""
         return planar_rigid_inertia(self.mass, self.inertia, self.center_of_mass)
 
     def added_inertia(self) -> np.ndarray:
@@ -67,7 +73,7 @@ class RigidSleigh:
 
 @dataclass(frozen=True)
 class EllipticSleigh:
-    """The elliptic sleigh of the reference paper (Fig. 1), blade at P along E1.
+    """The elliptic sleigh of Fig. 1 of [1]_, blade at P along E1.
 
     Parameters
     ----------
@@ -116,7 +122,7 @@ class EllipticSleigh:
         return self._rigid.body_inertia()
 
     def added_inertia(self) -> np.ndarray:
-        """Eq. (E:Added_Inertia_Ellipse_Rot_Axes), rotational entry corrected to ``rho pi (A^2-B^2)^2/8``,
+        """Eq. (15) of [1]_, rotational entry corrected to ``rho pi (A^2-B^2)^2/8`` (the paper prints ``/4``),
         transported to P when the centre is elsewhere."""
         return ellipse_added_inertia(self.semi_axes, self.density, self.center, self.orientation)
 

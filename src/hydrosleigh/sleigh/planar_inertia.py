@@ -1,4 +1,4 @@
-"""The total inertia tensor of a planar sleigh in the layout of section 3 of the reference paper [1]_.
+"""The total inertia tensor of a planar sleigh in the layout of section 3 of [1]_.
 
 References
 ----------
@@ -18,17 +18,9 @@ from .._validate import finite_float, symmetric_positive_definite
 from ..errors import InertiaError
 from ..kernels import sleigh as ks
 
-
-class Normalised(NamedTuple):
-    """The tensor divided by a power of two ``scale`` (:func:`~hydrosleigh.kernels.sleigh.tensor_scale`)."""
-
-    scale: float
-    J: float
-    L1: float
-    L2: float
-    M: float
-    N: float
-    Z: float
+_FIELDS = ("J", "L1", "L2", "M", "N", "Z")
+Normalised = NamedTuple("Normalised", [("scale", float)] + [(name, float) for name in _FIELDS])
+Normalised.__doc__ = "The tensor divided by ``scale`` (:func:`~hydrosleigh.kernels.sleigh.tensor_scale`)."
 
 
 @dataclass(frozen=True)
@@ -50,7 +42,7 @@ class PlanarInertia:
     Z: float
 
     def __post_init__(self):
-        for name in ("J", "L1", "L2", "M", "N", "Z"):
+        for name in _FIELDS:
             object.__setattr__(self, name, finite_float(getattr(self, name), name))
         for name in ("J", "M", "N"):
             if getattr(self, name) <= 0.0:
@@ -91,4 +83,4 @@ class PlanarInertia:
         return Normalised(scale, *(v / scale for v in values))
 
     def as_dict(self) -> dict[str, float]:
-        return {name: getattr(self, name) for name in ("J", "L1", "L2", "M", "N", "Z")}
+        return {name: getattr(self, name) for name in _FIELDS}

@@ -1,5 +1,11 @@
 """Named records shared by the single-case and batch paths: the :class:`Regime` of an explicit solution and
-the :class:`SolutionArrays` of many transition-regime solutions."""
+the :class:`SolutionArrays` of many transition-regime solutions (section 4 of [1]_).
+
+References
+----------
+.. [1] Yu. N. Fedorov and L. C. Garcia-Naranjo, "The hydrodynamic Chaplygin sleigh",
+   J. Phys. A: Math. Theor. 43 (2010) 434013, arXiv:1004.4484.
+"""
 
 from __future__ import annotations
 
@@ -15,7 +21,7 @@ __all__ = ["Regime", "SolutionArrays"]
 
 
 class Regime(enum.StrEnum):
-    """Regime of the explicit solution (section 4 of the reference paper); the values are what the CLI and
+    """Regime of the explicit solution (section 4 of [1]_); the values are what the CLI and
     the JSON print, :attr:`code` the integer of the batch arrays."""
 
     TRANSITION = "transition"  # heteroclinic arc between two equilibria of the line L1 w + Z v1 = 0
@@ -41,8 +47,8 @@ _ORDER = tuple(sorted(_CODES, key=_CODES.get))
 class SolutionArrays:
     """The constants of ``n`` transition-regime solutions, each an ``(n,)`` float64 array.
 
-    ``A, tau0, sigma`` and ``alpha, beta, c1, c2`` of the explicit solution (eqs. (20), (21) of the
-    reference paper), ``Z, L1, D`` of the (normalised) tensor and the configuration ``phi0, x0, y0`` at
+    ``A, tau0, sigma`` and ``alpha, beta, c1, c2`` of the explicit solution (eqs. (20), (21) of [1]_),
+    ``Z, L1, D`` of the (normalised) tensor and the configuration ``phi0, x0, y0`` at
     ``t = 0``. Scalars broadcast to the common length.
     """
 
@@ -61,7 +67,11 @@ class SolutionArrays:
     y0: np.ndarray
 
     def __post_init__(self):
-        values = [np.atleast_1d(np.asarray(getattr(self, name), dtype=np.float64)) for name in _NAMES]
+        values = [getattr(self, name) for name in _NAMES]
+        if all(type(v) is np.ndarray and v.dtype == np.float64 and v.ndim == 1 and v.flags.c_contiguous
+               for v in values) and len({v.shape for v in values}) == 1:
+            return  # already what the fields hold
+        values = [np.atleast_1d(np.asarray(v, dtype=np.float64)) for v in values]
         shape = values[0].shape
         if any(value.shape != shape for value in values):
             try:

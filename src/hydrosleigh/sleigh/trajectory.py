@@ -52,8 +52,8 @@ def transition_states(sol: SolutionArrays, t, engine: str = "numpy"):
     t = np.asarray(t, dtype=np.float64)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         state = _states(sol, t, engine)
-        rows = np.flatnonzero(near_classical(sol.beta, sol.c2, sol.Z, sol.L1))
-        if rows.size:
+        rows = np.flatnonzero(near_classical(sol.beta, sol.c2, sol.Z, sol.L1)) if np.any(sol.Z) else ()
+        if len(rows):
             x, y = _near_classical_positions(sol.take(rows), t if t.ndim == 1 else t[rows])
             state[3][rows] = x
             state[4][rows] = y
