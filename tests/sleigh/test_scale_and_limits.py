@@ -62,8 +62,9 @@ def _check_scale(c, fields, w=0.3, v=-1.0):
     run = batch.trajectories(scaled_matrix[None], w, v, T)
     for name in ("omega", "v1", "phi", "x", "y"):
         _close(getattr(run, name)[0], getattr(a, name), f"batch.{name}")
-    E = c**3 * PlanarInertia(**fields).E
-    if fields["L1"] == fields["Z"] == 0.0 or 1e-300 < E < 1e300:
+    tiny, huge = np.finfo(float).tiny, np.finfo(float).max
+    D, E = c**2 * PlanarInertia(**fields).D, c**3 * PlanarInertia(**fields).E
+    if tiny <= D <= huge and (fields["L1"] == fields["Z"] == 0.0 or tiny <= E <= huge):
         want, got = reference.asymptotics(w, v).as_dict(), sleigh.asymptotics(w, v).as_dict()
         for name in SCALE_FREE:
             _close(got[name], want[name], f"asymptotics.{name}")

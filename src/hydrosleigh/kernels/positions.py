@@ -70,6 +70,14 @@ def integrand(s, sigma_c1, alpha, offset, line, beta, sigma_c2):
 
 
 @jit
+def _either(s, sigma_c1, alpha, offset, line, beta, sigma_c2):
+    """:func:`integrand` at one node, without the ``tanh`` that only ``Z = 0`` needs (scalar ``line``)."""
+    if line:
+        return integrand(s, sigma_c1, alpha, offset, line, beta, sigma_c2)
+    return c_integrand(s, sigma_c1, alpha, offset)
+
+
+@jit
 def uniform(t):
     """Whether the sorted 1-D grid ``t`` is equally spaced to rounding and contains ``t = 0`` in its span."""
     m = t.size
@@ -127,7 +135,7 @@ def _panel(lo, half, p, nodes, antiderivative_t, sigma_c1, alpha, offset, line, 
     cx[:] = 0.0
     cy[:] = 0.0
     for j in range(K):
-        fx, fy = integrand(centre + half * nodes[j], sigma_c1, alpha, offset, line, beta, sigma_c2)
+        fx, fy = _either(centre + half * nodes[j], sigma_c1, alpha, offset, line, beta, sigma_c2)
         for k in range(K + 1):
             cx[k] += antiderivative_t[j, k] * fx
             cy[k] += antiderivative_t[j, k] * fy
@@ -141,7 +149,7 @@ def _gauss(lo, hi, nodes, weights, sigma_c1, alpha, offset, line, beta, sigma_c2
     part = 0.5 * (hi - lo)
     sx, sy = 0.0, 0.0
     for j in range(nodes.size):
-        fx, fy = integrand(lo + part + part * nodes[j], sigma_c1, alpha, offset, line, beta, sigma_c2)
+        fx, fy = _either(lo + part + part * nodes[j], sigma_c1, alpha, offset, line, beta, sigma_c2)
         sx += weights[j] * fx
         sy += weights[j] * fy
     return part * sx, part * sy

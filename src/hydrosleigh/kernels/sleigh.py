@@ -160,8 +160,7 @@ def center_distance(D, Z, alpha, c1):
     ``|Z| < 1e-154`` while ``d ~ 1/|Z|`` does not.
     """
     ratio = cosh_minus_cos_over_sinh(PI * alpha, PI * c1)  # the sign of alpha
-    d = np.sqrt(2.0 * PI * D * (alpha * ratio) / (c1 * c1 + alpha * alpha)) / np.abs(where(Z == 0.0, 1.0, Z))
-    return where(Z == 0.0, np.nan, d)
+    return where(Z == 0.0, np.nan, np.sqrt(2.0 * PI * D * (alpha * ratio) / (c1 * c1 + alpha * alpha)) / np.abs(Z))
 
 
 @jit

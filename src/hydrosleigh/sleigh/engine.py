@@ -4,19 +4,19 @@
 ``"numpy"`` calls them on arrays, ``"numba"`` runs their compiled versions (the optional extra ``[fast]``;
 compiled once, then cached on disk). The results agree to rounding (``tests/test_kernels_engines.py``).
 
-The auto rule: ``"auto"`` is ``"numba"`` when numba is installed and either it is already imported in this
-process or the work -- trajectory samples times cases, or asymptotic records -- is at least
-:data:`AUTO_NUMBA_WORK`; else ``"numpy"``. Once loaded, the compiled kernels are faster than the NumPy ones
-at every size measured (one trajectory of 50 samples: 84 us against 194 us; 100 asymptotic records: 20 us
-against 100 us), but importing numba and loading the cached kernels costs 0.5 to 3 s, which only a call of
-about a million elements repays (10,000 trajectories of 201 samples save about 0.6 s). So below the
-threshold ``"auto"`` never imports numba (``tests/test_kernels_engines.py``). Measured on a shared 2-core
-Xeon with the cases of ``benchmarks/bench_exact.py`` and ``benchmarks/bench_batch.py`` at smaller sizes.
+The auto rule: ``"auto"`` is ``"numba"`` when the work -- trajectory samples times cases, or asymptotic
+records -- is at least :data:`AUTO_NUMBA_WORK` and numba is installed; else ``"numpy"``, and numba is not
+even imported. The rule depends on the work only, never on what the process did before, so that a result
+does not change with the history of the process (a sweep resumed in worker processes is identical to the
+uninterrupted run). Once loaded, the compiled kernels are faster than the NumPy ones at every size measured
+(one trajectory of 50 samples: 84 us against 194 us; 100 asymptotic records: 20 us against 100 us), but
+importing numba and loading the cached kernels costs 0.5 to 3 s, which only a call of about a million
+elements repays (10,000 trajectories of 201 samples save about 0.6 s). Measured on a shared 2-core Xeon
+with the cases of ``benchmarks/bench_exact.py`` and ``benchmarks/bench_batch.py`` at smaller sizes;
+``tests/test_kernels_engines.py`` checks that small work does not import numba.
 """
 
 from __future__ import annotations
-
-import sys
 
 import numpy as np
 
@@ -42,8 +42,7 @@ def select_engine(engine: str, work: int) -> str:
     if engine not in ENGINES:
         raise HydrosleighError(f"engine must be 'auto', 'numpy' or 'numba', got {engine!r}")
     if engine == "auto":
-        wanted = "numba" in sys.modules or work >= AUTO_NUMBA_WORK
-        return "numba" if wanted and numba_available() else "numpy"
+        return "numba" if work >= AUTO_NUMBA_WORK and numba_available() else "numpy"
     if engine == "numba" and not numba_available():
         from .._optional import import_optional
 

@@ -42,7 +42,7 @@ def _constants(inertia: PlanarInertia):
     """``D, E, alpha, beta, c1, c2`` of the normalised tensor (NaN constants where ``E = 0``)."""
     n = inertia.normalised
     with np.errstate(divide="ignore", invalid="ignore"):
-        return ks.solution_constants(*(np.float64(v) for v in (n.J, n.L1, n.L2, n.M, n.Z)))
+        return ks.solution_constants(n.J, n.L1, n.L2, n.M, n.Z)
 
 
 def solution_constants(inertia: PlanarInertia) -> dict[str, float] | None:
@@ -139,11 +139,10 @@ def explicit_solution(inertia: PlanarInertia, omega0: float, v10: float, phi0: f
     HydrosleighError
         When the energy of ``(omega0, v10)`` overflows float64.
     """
-    D, E, alpha, beta, c1, c2 = _constants(inertia)
     n = inertia.normalised
     with np.errstate(divide="ignore", invalid="ignore"):
-        H, A, sigma, tau0, code = ks.explicit_constants(*(np.float64(v) for v in (n.J, n.L1, n.L2, n.M, n.Z)), D, E,
-                                                        np.float64(omega0), np.float64(v10))
+        D, E, alpha, beta, c1, c2 = ks.solution_constants(n.J, n.L1, n.L2, n.M, n.Z)
+        H, A, sigma, tau0, code = ks.explicit_constants(n.J, n.L1, n.L2, n.M, n.Z, D, E, omega0, v10)
     energy = float(H) * n.scale
     if not (math.isfinite(energy) and math.isfinite(A)):
         raise HydrosleighError(f"omega0, v10: the energy of ({omega0:g}, {v10:g}) overflows float64")

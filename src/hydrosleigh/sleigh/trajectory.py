@@ -52,7 +52,10 @@ def transition_states(sol: SolutionArrays, t, engine: str = "numpy"):
     t = np.asarray(t, dtype=np.float64)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         state = _states(sol, t, engine)
-        rows = np.flatnonzero(near_classical(sol.beta, sol.c2, sol.Z, sol.L1)) if np.any(sol.Z) else ()
+        if len(sol) == 1:  # in floats: NumPy calls on one-element arrays cost more than the test
+            rows = [0] if near_classical(*(float(a[0]) for a in (sol.beta, sol.c2, sol.Z, sol.L1))) else []
+        else:
+            rows = np.flatnonzero(near_classical(sol.beta, sol.c2, sol.Z, sol.L1))
         if len(rows):
             x, y = _near_classical_positions(sol.take(rows), t if t.ndim == 1 else t[rows])
             state[3][rows] = x
@@ -67,7 +70,7 @@ def near_classical(beta, c2, Z, L1):
     ``|L1/Z|`` to get a position of the size of the path (at most ``2 T_CUT |beta| + pi |c2|`` inside the
     window): it loses ``log10 |L1/Z| / path`` digits. Those rows integrate P itself instead.
     """
-    return (Z != 0.0) & (np.abs(L1) > np.abs(Z) * (2.0 * T_CUT * np.abs(beta) + math.pi * np.abs(c2)))
+    return (Z != 0.0) & (abs(L1) > abs(Z) * (2.0 * T_CUT * abs(beta) + math.pi * abs(c2)))
 
 
 def _heading_constants(sol: SolutionArrays):

@@ -9,8 +9,6 @@ offending index. The tensors are returned divided by a power of two near their l
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from .._validate import MAX_MAGNITUDE, TOO_LARGE
@@ -84,9 +82,11 @@ class NormalisedTensors:
     def fill(self, f: np.ndarray, block: slice) -> None:
         """Normalise the rows ``f`` into ``block``."""
         diagonal = np.maximum(np.maximum(f[:, 0], f[:, 4]), f[:, 8])
-        scale = ks.tensor_scale(diagonal)
-        self.scale[block] = scale
-        if np.any(scale != 1.0):
+        if diagonal.min() >= 2.0**-64 and diagonal.max() <= 2.0**64:  # tensor_scale is 1 throughout
+            self.scale[block] = 1.0
+        else:
+            scale = ks.tensor_scale(diagonal)
+            self.scale[block] = scale
             self.unit = False
             f = f / scale[:, None]
         self.J[block], self.M[block], self.N[block] = f[:, 0], f[:, 4], f[:, 8]
@@ -127,8 +127,8 @@ def _reject(bad: np.ndarray, start: int, message: str) -> None:
 
 def check_entries(f: np.ndarray, start: int = 0) -> None:
     """Finite, at most ``MAX_MAGNITUDE``, and symmetric to ``1e-10`` of the row's largest entry."""
-    total = float(np.abs(f).sum())
-    if not math.isfinite(total) or total > MAX_MAGNITUDE:  # a NaN, an infinity or a large entry: find the row
+    high, low = float(f.max()), float(f.min())
+    if not (low >= -MAX_MAGNITUDE and high <= MAX_MAGNITUDE):  # a NaN, an infinity or a large entry: find the row
         _reject(~np.isfinite(f).all(axis=1), start, "inertias[{}] must be finite")
         _reject((np.abs(f) > MAX_MAGNITUDE).any(axis=1), start, "inertias[{}] " + TOO_LARGE)
     lower, upper = f[:, _LOWER], f[:, _UPPER]
