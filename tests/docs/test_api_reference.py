@@ -3,7 +3,8 @@ reference, and the reference pages are generated from the package as it is.
 
 The check reads the site's ``objects.inv``: ``.ci/run`` builds the site first and sets
 ``HYDROSLEIGH_DOCS_HTML`` to it, and there a missing build is a failure. Without that variable and without
-a build in ``docs/_build/html`` the inventory test skips, saying so; the generator test always runs.
+an up-to-date build in ``docs/_build/html`` the inventory test skips, saying so; the generator test always
+runs.
 """
 
 import importlib
@@ -30,6 +31,9 @@ def _inventory() -> dict[str, str]:
         if "HYDROSLEIGH_DOCS_HTML" in os.environ:
             pytest.fail(f"no API reference built at {BUILD} (.ci/run builds it before the tests)")
         pytest.skip(f"the documentation is not built ({path} missing; python -m sphinx -W docs {BUILD})")
+    newest = max(source.stat().st_mtime for source in (ROOT / "src").rglob("*.py"))
+    if "HYDROSLEIGH_DOCS_HTML" not in os.environ and path.stat().st_mtime < newest:
+        pytest.skip(f"the documentation build at {BUILD} is older than the sources; rebuild it")
     with open(path, "rb") as stream:
         inventory = InventoryFile.load(stream, "", posixpath.join)
     return {name: kind for kind, entries in inventory.items() if kind.startswith("py:") for name in entries}
