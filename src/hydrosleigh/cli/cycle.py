@@ -6,7 +6,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..errors import HydrosleighError, ScenarioError
-from ..io.atomic import atomic_write_text
+from ..io.atomic import atomic_write_files, check_output_directory
 from ..io.tables import trajectory_csv
 from ..models.cycles import continue_cycles, find_limit_cycle, harmonic_balance, scaled_input
 from ._common import SLEIGH_KINDS, dumps, fmt, load
@@ -62,6 +62,7 @@ def _values(text: str) -> list[float]:
 def run(args) -> int:
     if args.harmonics < 1 or args.periods < 1:
         raise HydrosleighError("--harmonics and --periods must be positive integers")
+    out = check_output_directory(args.out, "--out")
     scenario = load(args.scenario, "cycle", SLEIGH_KINDS, driven=True)
     sleigh = _driven(scenario)
     guess = (scenario.initial.omega, scenario.initial.v1) if scenario.initial is not None else None
@@ -82,29 +83,28 @@ def run(args) -> int:
         data["continuation"] = {"parameter": branch.parameter, "values": branch.values,
                                 "mean_speed": branch.mean_speed, "mean_turning_rate": branch.mean_turning_rate,
                                 "stable": branch.stable}
-    out = Path(args.out)
-    atomic_write_text(out / "cycle.json", dumps(data))
+    files = {"cycle.json": dumps(data).encode()}
     if not args.no_plot:
+        from ..plots._files import figure_bytes
         from ..plots.cycle import cycle_figure, mean_speed_figure
 
-        cycle_figure(cycle, periods=args.periods, harmonic=harmonic, path=out / "cycle.png")
+        files["cycle.png"] = figure_bytes(cycle_figure(cycle, periods=args.periods, harmonic=harmonic), "png")
         if branch is not None:
             estimate = [harmonic_balance(scaled_input(sleigh, **{branch.parameter: v}), args.harmonics).mean_speed
                         for v in branch.values]
-            mean_speed_figure(branch, harmonic_speeds={f"harmonic balance, H = {args.harmonics}": estimate},
-                              path=out / "mean_speed.png")
+            files["mean_speed.png"] = figure_bytes(mean_speed_figure(
+                branch, harmonic_speeds={f"harmonic balance, H = {args.harmonics}": estimate}), "png")
+    atomic_write_files(out, files)  # all of them or none
     print(dumps(data), end="")
     return 0
 
 
-def run_driven(scenario, args) -> int:
+def run_driven(scenario, args, out: Path) -> int:
     """``simulate`` of a scenario with ``[drive]``: the generic engine with the rotor, and the energy account."""
     if args.method == "exact":
         raise HydrosleighError(f"{scenario.source}: --method exact: a driven sleigh is integrated numerically")
     run = scenario.trajectory()
     trajectory = run.trajectory
-    out = Path(args.out)
-    atomic_write_text(out / "trajectory.csv", trajectory_csv(trajectory))
     data = {
         "source": scenario.source, "method": trajectory.method, "samples": int(trajectory.t.size),
         "t_start": float(trajectory.t[0]), "t_stop": float(trajectory.t[-1]),
@@ -116,17 +116,17 @@ def run_driven(scenario, args) -> int:
         "final_state": {"omega": trajectory.omega[-1], "v1": trajectory.v1[-1], "phi": trajectory.phi[-1],
                         "x": trajectory.x[-1], "y": trajectory.y[-1]},
     }
-    atomic_write_text(out / "summary.json", dumps(data))
-    written = ["trajectory.csv", "summary.json"]
+    files = {"trajectory.csv": trajectory_csv(trajectory).encode(), "summary.json": dumps(data).encode()}
     if not args.no_plot:
+        from ..plots._files import figure_bytes
         from ..plots.cycle import driven_run_figure
 
-        driven_run_figure(run, path=out / "trajectory.png")
-        written.append("trajectory.png")
+        files["trajectory.png"] = figure_bytes(driven_run_figure(run), "png")
+    atomic_write_files(out, files)  # all of them or none
     print(f"hydrosleigh simulate: {scenario.source} (driven, {trajectory.method}, {trajectory.t.size} samples, "
           f"t in [{fmt(trajectory.t[0])}, {fmt(trajectory.t[-1])}])")
     print(f"  energy {fmt(data['energy_start'])} -> {fmt(data['energy_stop'])}: work of the inputs "
           f"{fmt(data['work_of_inputs'])}, dissipated {fmt(data['dissipated'])}, balance error "
           f"{data['energy_balance_error']:.2e}; constraint residual {data['constraint_drift']:.2e}")
-    print(f"  wrote {', '.join(str(out / name) for name in written)}")
+    print(f"  wrote {', '.join(str(out / name) for name in files)}")
     return 0

@@ -94,7 +94,7 @@ def run(args) -> int:
     if scenario.drive is not None:
         from .cycle import run_driven
 
-        return run_driven(scenario, args)
+        return run_driven(scenario, args, out)
     trajectory = scenario.trajectory(method=args.method or "exact")
     asymptotics = scenario.asymptotics()
     files = {"trajectory.csv": trajectory_csv(trajectory).encode(),
