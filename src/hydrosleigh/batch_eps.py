@@ -64,6 +64,11 @@ class _Stack:
         """Constraint subspace (closest in the kinetic metric), energy level (NaN: none), R onto SO(3)."""
         return self.layout.with_momentum(y, self.operators.project(y[:, :self.layout.dim], energy0))
 
+    def project_samples(self, states, energy0):
+        """:meth:`project` for the samples ``(B, m, size)`` of every system at once."""
+        mu = self.operators.per_sample().project(states[..., :self.layout.dim], energy0[:, None])
+        return self.layout.with_momentum(states, mu)
+
 
 @checked_options
 def integrate_many(systems, xi0, t, *, orientation0=None, position0=None, rtol: float = 1e-10,
@@ -167,7 +172,7 @@ def _integrate_one_way(stack, y0, targets, *, rtol, atol, energy0, max_steps):
     active = np.arange(n)
     for _ in range(max_steps):
         if active.size == 0:
-            return out, steps
+            return (out if project is None else stack.project_samples(out, energy0)), steps
         sub = stack.take(active)
         t_a = t_now[active]
         min_step = 10.0 * np.abs(np.nextafter(t_a, direction * np.inf) - t_a)
@@ -190,7 +195,7 @@ def _integrate_one_way(stack, y0, targets, *, rtol, atol, energy0, max_steps):
         if acc.size:
             rows, accepted = active[acc], sub.take(acc)
             _emit(accepted, rows, K[:, acc], y[rows], y_new[acc], t_a[acc], h[acc], targets, filled, out,
-                  direction, project)
+                  direction)
             y_acc = y_new[acc]
             if project is not None:
                 y_acc = project(accepted, rows, y_acc)
@@ -213,24 +218,23 @@ def _step_factor(error, ok, rejected):
     return np.where(ok, factor, np.maximum(dop.MIN_FACTOR, dop.SAFETY * positive ** dop.ERROR_EXPONENT))
 
 
-def _emit(sub, rows, K, y_old, y_new, t_old, h, targets, filled, out, direction, project):
-    """Write the samples that fall inside the accepted steps ``(t_old, t_old + h]`` (dense output)."""
+def _emit(sub, rows, K, y_old, y_new, t_old, h, targets, filled, out, direction):
+    """Write the samples that fall inside the accepted steps ``(t_old, t_old + h]`` (dense output; the
+    samples are projected all at once at the end)."""
     t_new = t_old + h
     pending = filled[rows] < targets.size
     inside = pending & (direction * (targets[np.minimum(filled[rows], targets.size - 1)] - t_new) <= 0.0)
     pick = np.flatnonzero(inside)
     if pick.size == 0:
         return
-    part = sub.take(pick)
-    F = dop.dense_coefficients(part.rhs, K[:, pick], y_old[pick], y_new[pick], h[pick])
+    F = dop.dense_coefficients(sub.take(pick).rhs, K[:, pick], y_old[pick], y_new[pick], h[pick])
     r, y0, t0, hp, t1 = rows[pick], y_old[pick], t_old[pick], h[pick], t_new[pick]
     while r.size:
         values = dop.interpolate(F, y0, (targets[filled[r]] - t0) / hp)
-        out[r, filled[r]] = project(part, r, values) if project is not None else values
+        out[r, filled[r]] = values
         filled[r] += 1
         more = filled[r] < targets.size
         more[more] = direction * (targets[filled[r][more]] - t1[more]) <= 0.0
         keep = np.flatnonzero(more)
         if keep.size < r.size:
-            part = part.take(keep)
             F, r, y0, t0, hp, t1 = F[:, keep], r[keep], y0[keep], t0[keep], hp[keep], t1[keep]
