@@ -54,6 +54,8 @@ def _arguments(command: str, scenario, tmp_path, parameters: str) -> list[str]:
         return ["init", str(scenario)]
     if command == "cycle":
         return ["cycle", str(scenario), "--out", str(out), "--no-plot", "--harmonics", "1"]
+    if command == "compare":
+        return ["compare", str(scenario), "--out", str(out), "--no-plot"]
     if command == "figures":  # the paper's figures: no scenario argument at all
         return ["figures", str(scenario), "--out", str(out)]
     raise AssertionError(f"add the command {command!r} to this test: which scenario kinds does it take?")
@@ -70,6 +72,7 @@ EXPECTED = {
     "added-inertia": dict.fromkeys(KINDS, 2),
     "figures": dict.fromkeys(KINDS, 2),
     "init": dict.fromkeys(KINDS, 2),
+    "compare": FREE,
 }
 
 

@@ -7,6 +7,7 @@ from pathlib import Path
 from .._citation import REFERENCE
 from ..errors import HydrosleighError
 from ..io.atomic import atomic_write_files, check_output_directory
+from ..io.blade import blade_csv, blade_summary, describe_blade
 from ..io.tables import system_csv, trajectory_csv
 from ._common import SCENARIO_KINDS, dumps, fmt, load
 
@@ -41,6 +42,7 @@ def summary(scenario, trajectory, asymptotics) -> dict:
         "final_state": {"omega": trajectory.omega[-1], "v1": trajectory.v1[-1], "phi": trajectory.phi[-1],
                         "x": trajectory.x[-1], "y": trajectory.y[-1]},
         "asymptotics": asymptotics.as_dict(),
+        **({} if scenario.blade.model == "ideal" else {"blade": blade_summary(scenario.blade, trajectory)}),
     }
 
 
@@ -95,14 +97,17 @@ def run(args) -> int:
         from .cycle import run_driven
 
         return run_driven(scenario, args, out)
-    trajectory = scenario.trajectory(method=args.method or "exact")
+    trajectory = scenario.trajectory(method=args.method)
     asymptotics = scenario.asymptotics()
-    files = {"trajectory.csv": trajectory_csv(trajectory).encode(),
+    ideal = scenario.blade.model == "ideal"
+    files = {"trajectory.csv": (trajectory_csv(trajectory) if ideal else blade_csv(trajectory)).encode(),
              "summary.json": dumps(summary(scenario, trajectory, asymptotics)).encode()}
     if not args.no_plot:
         files["trajectory.png"] = picture(trajectory, asymptotics, scenario.geometry)
     atomic_write_files(out, files)  # all of them or none
     print(describe(scenario, trajectory, asymptotics))
+    if not ideal:
+        print(describe_blade(scenario.blade, trajectory))
     print(f"  wrote {', '.join(str(out / name) for name in files)}")
     return 0
 

@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from .drive_reader import read_drive
+from .blade import blade_times, check_realisable, read_blade
 from .scenarios import BUILTIN_SOURCE, Scenario, SystemScenario
 from .system_reader import SystemReader
 from .toml_files import parse_toml, read_toml_file
@@ -46,8 +47,11 @@ def scenario_from_mapping(data: dict, source: str = "<scenario>", base_dir=None)
     initial = reader.initial(data.get("initial"))
     drive = read_drive(reader, data["drive"], sleigh.inertia) if "drive" in data else None
     times = reader.times(data.get("time"), sleigh, initial)
+    blade = read_blade(reader, data.get("blade"))
+    check_realisable(reader, blade, sleigh, drive)
+    times = blade_times(reader, blade, times, "time" in data)
     if drive is not None and initial is not None and "time" not in data:
         times = np.linspace(0.0, 10.0 * (drive.period or 2.0 * np.pi), 1001)  # ten periods of the input
     return Scenario(source=source, sleigh=sleigh, geometry=geometry, initial=initial, times=times, data=data,
-                    drive=drive)
+                    drive=drive, blade=blade)
 

@@ -15,6 +15,7 @@ from ..eps import EPSSystem
 from ..errors import HydrosleighError, ScenarioError
 from ..sleigh import PlanarInertia, PlanarSleigh
 from ..sleigh.explicit import TRANSITION
+from .blade import IDEAL, Blade, model_trajectory
 
 __all__ = ["Initial", "ScenarioKind", "Scenario", "SystemScenario", "default_times", "describe_kinds",
            "BUILTIN_SOURCE", "DEFAULT_SAMPLES", "MAX_SAMPLES"]
@@ -79,6 +80,8 @@ class Scenario(ScenarioKind):
         The time grid (the default grid when ``[time]`` is absent and initial data are given).
     data : dict
         The parsed TOML.
+    blade : Blade
+        How the blade is realised (``[blade]``; :mod:`hydrosleigh.io.blade`).
     """
 
     source: str
@@ -88,6 +91,7 @@ class Scenario(ScenarioKind):
     times: np.ndarray | None
     data: dict = field(repr=False)
     drive: object = None  # a hydrosleigh.io.drive_reader.Drive when the scenario has [drive]
+    blade: Blade = IDEAL
 
     @property
     def kind(self) -> str:
@@ -103,15 +107,17 @@ class Scenario(ScenarioKind):
                                 source=self.source, field="initial")
         return self.initial
 
-    def trajectory(self, method: str = "exact", **options):
+    def trajectory(self, method: str | None = None, **options):
         initial = self.require_initial()
         if self.drive is not None:
             with _naming(self.source):
                 return self.drive.sleigh.trajectory(initial.omega, initial.v1, self.times, initial.phi, initial.x,
                                                     initial.y, rotor_rate0=self.drive.rotor_rate, **options)
         with _naming(self.source):
+            if self.blade.model != "ideal":
+                return model_trajectory(self.blade, self.sleigh, initial, self.times, method, **options)
             return self.sleigh.trajectory(initial.omega, initial.v1, self.times, initial.phi, initial.x,
-                                          initial.y, method=method, **options)
+                                          initial.y, method=method or "exact", **options)
 
     def asymptotics(self):
         if self.initial is None:

@@ -212,6 +212,12 @@ SCENARIO_TABLES: tuple[Table, ...] = (
               Key("stop", NUMBER, "last time (greater than start)"),
               Key("samples", INTEGER, "number of samples (2 to 1,000,000)"),
           )),
+    Table("blade", "how the blade is realised (see hydrosleigh.io.blade)", (
+        Key("model", STRING, "\"ideal\" (the constraint), \"friction\" (viscous force -chi v2 across the blade) "
+            "or \"vakonomic\" (large normal added mass)", "ideal"),
+        Key("friction", NUMBER, "the friction coefficient chi (model = \"friction\" only; t >= 0)", None,
+            "nonnegative"),
+    ), kinds=SLEIGH_KINDS),
 )
 
 _ELLIPSE_KEYS = (

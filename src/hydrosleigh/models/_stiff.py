@@ -147,6 +147,7 @@ def integrate_stiff(system, xi0, t, *, orientation0, position0, method="Radau", 
     else:
         orientation, position = out[:, 6:15].reshape(-1, 3, 3), out[:, 15:18]
     xi = system.velocity(mu)
+    xi[t == 0.0] = xi0  # the given data, not their round trip through the momentum
     return make_trajectory(t=t, xi=xi, mu=mu, multipliers=np.zeros((t.size, 0)), orientation=orientation,
                            position=position, energy=system.energy(mu), constraint_residual=np.zeros((t.size, 0)),
                            method=method)

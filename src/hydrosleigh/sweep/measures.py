@@ -10,6 +10,7 @@ import numpy as np
 from .. import batch
 from ..errors import HydrosleighError
 from ..io import scenario_from_mapping
+from ..io.blade import BLADE_MEASURES, blade_measures
 from ..io.schema import SLEIGH_KINDS
 from ..models.cycles import cycle_measures
 from .spec import case_mapping
@@ -38,6 +39,8 @@ def evaluate_chunk(task: dict) -> list[dict]:
     _fill_results(rows, scenarios, task["settle_tolerance"], task["with_initial"])
     if "drive" in task["base"]:
         _drive_measures(rows, scenarios)
+    if task["with_initial"] and "blade" in task["base"]:
+        _blade_columns(rows, scenarios)
     return rows
 
 
@@ -51,6 +54,20 @@ def _drive_measures(rows: list[dict], scenarios: list) -> None:
             except HydrosleighError as exc:
                 row["error"] = (row["error"] + "; " if row["error"] else "") + " ".join(str(exc).split())
         error = row.pop("error")
+        row.update(values)
+        row["error"] = error
+
+
+def _blade_columns(rows: list[dict], scenarios: list) -> None:
+    """The realisation's measures (:func:`hydrosleigh.io.blade.blade_measures`), before ``error``."""
+    for row, scenario in zip(rows, scenarios, strict=True):
+        error = row.pop("error")
+        values = dict.fromkeys(BLADE_MEASURES, math.nan)
+        if scenario is not None and not error:
+            try:
+                values = blade_measures(scenario)
+            except HydrosleighError as exc:
+                error = " ".join(str(exc).split())
         row.update(values)
         row["error"] = error
 
