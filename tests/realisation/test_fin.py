@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from _common import loglog_slope
+from realisation_common import loglog_slope
 
 from hydrosleigh.errors import HydrosleighError
 from hydrosleigh.models.friction_fin import FrictionFin

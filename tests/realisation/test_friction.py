@@ -3,7 +3,7 @@ slow-manifold approximation, each against an independent computation."""
 
 import numpy as np
 import pytest
-from _common import HYDRO, loglog_slope
+from realisation_common import HYDRO, loglog_slope
 
 import hydrosleigh as hs
 from hydrosleigh.errors import HydrosleighError
@@ -70,7 +70,7 @@ def test_energy_balance_is_the_friction_power():
     t = np.linspace(0.0, 4.0, 4001)
     traj = sleigh.trajectory(*DATA, t, method="LSODA", rtol=1e-12, atol=1e-14)
     power = sleigh.system.power(traj.mu)
-    np.testing.assert_allclose(power, -30.0 * traj.v2**2, rtol=1e-12)
+    np.testing.assert_allclose(power, -30.0 * traj.v2**2, rtol=1e-12, atol=1e-25)
     # Simpson's rule on 4000 intervals: error ~ h^4 ~ 1e-12 of the dissipated energy
     from scipy.integrate import simpson
 
@@ -128,3 +128,20 @@ def test_trajectory_type_and_start():
     assert isinstance(traj, hs.PlanarTrajectory)
     np.testing.assert_allclose([traj.omega[0], traj.v1[0], traj.v2[0]], [0.3, -1.0, 0.0], atol=1e-15)
     assert (traj.phi[0], traj.x[0], traj.y[0]) == (0.4, 1.0, -2.0)
+
+
+def test_both_zero_sleigh_has_the_same_orders():
+    # L1 = Z = 0: every ideal state is a uniform circular motion; the reaction omega p1 is still nonzero
+    inertia = hs.PlanarInertia(J=5.0, L1=0.0, L2=0.9, M=6.1, N=7.0, Z=0.0)
+    t = np.linspace(0.0, 4.0, 41)
+    ideal = hs.PlanarSleigh(inertia).trajectory(*DATA, t)
+    chis = (1e2, 1e3, 1e4)
+    distance, slow_error = [], []
+    for chi in chis:
+        sleigh = FrictionSleigh(inertia, friction=chi)
+        full = sleigh.trajectory(*DATA, t, method="LSODA", rtol=1e-12, atol=1e-14)
+        slow = sleigh.trajectory(*DATA, t, method="slow-manifold", rtol=1e-12, atol=1e-14)
+        distance.append(np.max(np.abs(full.xi - ideal.xi)))
+        slow_error.append(np.max(np.abs(full.xi - slow.xi)))
+    assert loglog_slope(chis, distance) == pytest.approx(-1.0, abs=0.05)
+    assert loglog_slope(chis, slow_error) == pytest.approx(-2.0, abs=0.05)

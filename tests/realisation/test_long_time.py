@@ -8,7 +8,7 @@ vanish at s = 0. Z = 0: straight-line limits with the first-order energy loss.
 
 import numpy as np
 import pytest
-from _common import CLASSICAL, HYDRO, loglog_slope
+from realisation_common import CLASSICAL, HYDRO, loglog_slope
 
 import hydrosleigh as hs
 from hydrosleigh.errors import HydrosleighError
@@ -109,5 +109,10 @@ def test_classical_limit_guards():
         FrictionSleigh(CLASSICAL, 1.0).circle_decay(1.0)
     with pytest.raises(HydrosleighError, match="energy"):
         FrictionSleigh(HYDRO, 1.0).circle_decay(-1.0)
+    both_zero = hs.PlanarInertia(J=5.0, L1=0.0, L2=0.9, M=6.1, N=7.0, Z=0.0)
+    with pytest.raises(HydrosleighError, match="L1 = Z = 0"):
+        FrictionSleigh(both_zero, 1.0).circle_decay(1.0)
+    with pytest.raises(HydrosleighError, match="L1 != 0"):
+        FrictionSleigh(both_zero, 1.0).straight_line_limit(0.3, 1.0)
     on_line = FrictionSleigh(CLASSICAL, 1.0).straight_line_limit(0.0, 0.5)
     assert on_line.energy_lost == 0.0 and on_line.v1 == 0.5

@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from _common import HYDRO, loglog_slope
+from realisation_common import HYDRO, loglog_slope
 
 import hydrosleigh as hs
 from hydrosleigh.errors import HydrosleighError

@@ -230,6 +230,10 @@ class FrictionSleigh:
     # -- long times ---------------------------------------------------------------------------------
     def circle_decay(self, energy) -> CircleDecay:
         """The slow decay near a limit circle (``Z != 0``) from the energy ``energy`` at ``t = 0``."""
+        if self.inertia.Z == 0.0 and self.inertia.L1 == 0.0:
+            raise HydrosleighError("L1 = Z = 0: every state of the ideal sleigh is a uniform motion and there is no "
+                                   "line of limit circles; the slow decay has no closed form here (use "
+                                   "trajectory(..., method='slow-manifold'))")
         if self.inertia.Z == 0.0:
             raise HydrosleighError("Z = 0: the limit motions are straight lines (see straight_line_limit)")
         if self.friction == 0.0:

@@ -4,7 +4,7 @@ import json
 
 import numpy as np
 import pytest
-from _common import HYDRO
+from realisation_common import HYDRO
 
 import hydrosleigh as hs
 from hydrosleigh.cli import main
@@ -42,7 +42,7 @@ def test_simulate_friction_writes_the_model_trajectory(tmp_path):
     assert lines[0] == "t,omega,v1,v2,phi,x,y,energy"
     table = np.loadtxt(tmp_path / "out" / "trajectory.csv", delimiter=",", skiprows=1)
     t = np.linspace(0.0, 6.0, 61)
-    direct = hs.FrictionSleigh(HYDRO, friction=50.0).trajectory(0.3, -1.0, t, method="Radau")
+    direct = hs.FrictionSleigh(HYDRO, friction=50.0).trajectory(0.3, -1.0, t, method="LSODA")
     np.testing.assert_allclose(table[:, 1:8], np.column_stack([direct.xi, direct.phi, direct.position,
                                                                 direct.energy]), rtol=0, atol=1e-12)
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
@@ -69,7 +69,7 @@ def test_compare_writes_differences_and_a_figure(tmp_path):
     table = np.loadtxt(tmp_path / "cmp" / "differences.csv", delimiter=",", skiprows=1)
     t = np.linspace(0.0, 6.0, 61)
     ideal = hs.PlanarSleigh(HYDRO).trajectory(0.3, -1.0, t)
-    friction = hs.FrictionSleigh(HYDRO, friction=200.0).trajectory(0.3, -1.0, t, method="Radau")
+    friction = hs.FrictionSleigh(HYDRO, friction=200.0).trajectory(0.3, -1.0, t, method="LSODA")
     vakonomic = hs.VakonomicSleigh(HYDRO).trajectory(0.3, -1.0, t)
     column = {name: table[:, i] for i, name in enumerate(header)}
     np.testing.assert_allclose(column["friction_distance"], np.hypot(friction.x - ideal.x, friction.y - ideal.y),
@@ -137,7 +137,7 @@ def test_friction_as_a_sweep_axis(tmp_path):
     ideal = hs.PlanarSleigh(HYDRO).trajectory(0.3, -1.0, t)
     for row in rows:
         chi = float(row["blade.friction"])
-        direct = hs.FrictionSleigh(HYDRO, friction=chi).trajectory(0.3, -1.0, t, method="Radau")
+        direct = hs.FrictionSleigh(HYDRO, friction=chi).trajectory(0.3, -1.0, t, method="LSODA")
         assert row["error"] == ""
         assert float(row["blade_energy_lost"]) == pytest.approx(direct.energy[0] - direct.energy[-1], rel=1e-10)
         assert float(row["blade_max_deviation"]) == pytest.approx(
