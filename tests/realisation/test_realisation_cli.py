@@ -142,3 +142,15 @@ def test_friction_as_a_sweep_axis(tmp_path):
         assert float(row["blade_energy_lost"]) == pytest.approx(direct.energy[0] - direct.energy[-1], rel=1e-10)
         assert float(row["blade_max_deviation"]) == pytest.approx(
             np.max(np.hypot(direct.x - ideal.x, direct.y - ideal.y)), rel=1e-10)
+
+
+@pytest.mark.parametrize("extra", ['[fluid]\ncirculation = 0.5\n',
+                                   '[drive]\nrotor_inertia = 1.0\ntorque = "0.2"\nperiod = 1.0\n'])
+def test_non_ideal_blades_refuse_circulation_and_drive(tmp_path, capsys, extra):
+    scenario = write(tmp_path, BASE + extra + '\n[blade]\nmodel = "vakonomic"\n')
+    assert main(["simulate", scenario, "--out", str(tmp_path / "out"), "--no-plot"]) == 2
+    assert "blade.model" in capsys.readouterr().err
+    ideal = write(tmp_path, BASE + extra, "ideal.toml")
+    assert main(["compare", ideal, "--out", str(tmp_path / "out"), "--no-plot"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "compare takes" in err

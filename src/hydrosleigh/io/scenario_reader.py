@@ -15,8 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .drive_reader import read_drive
 from .blade import blade_times, check_realisable, read_blade
+from .drive_reader import read_drive
 from .scenarios import BUILTIN_SOURCE, Scenario, SystemScenario
 from .system_reader import SystemReader
 from .toml_files import parse_toml, read_toml_file
