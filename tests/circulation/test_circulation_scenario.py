@@ -105,3 +105,20 @@ def test_half_turn_symmetric_profiles_against_the_boundary_integral_centre():
                   shapes.Superellipse((1.5, 1.0), 4.0, center=(0.2, 0.6), orientation=-0.3)):
         rigid = RigidSleigh(2.0, 1.0, shape=shape)
         assert np.allclose(shape_conformal_center(rigid), conformal_center(shape), atol=1e-10)
+
+
+def test_geometries_take_a_circulation_and_give_their_conformal_centre():
+    from hydrosleigh import EllipticSleigh, RigidSleigh, shapes
+    from hydrosleigh.errors import HydrosleighError
+
+    elliptic = EllipticSleigh((2.0, 1.0), 3.0, 1.5, blade_angle=0.6, center=(0.4, -0.1), density=1.2,
+                              circulation=2.0)
+    sleigh = CirculationSleigh.from_geometry(elliptic)
+    assert sleigh.kappa == pytest.approx(2.4) and sleigh.conformal_center == (0.4, -0.1)
+    assert np.array_equal(sleigh.inertia.matrix, elliptic.total_inertia().matrix)
+    naca = RigidSleigh(2.0, 1.0, shape=shapes.Naca4("0012", chord=2.0), circulation=1.0)
+    assert CirculationSleigh.from_geometry(naca).conformal_center[1] == pytest.approx(0.0, abs=1e-9)  # symmetric
+    with pytest.raises(HydrosleighError, match="circulation"):
+        RigidSleigh(2.0, 1.0, circulation=float("inf"))
+    with pytest.raises(HydrosleighError, match="profile"):
+        CirculationSleigh.from_geometry(RigidSleigh(2.0, 1.0, circulation=1.0))

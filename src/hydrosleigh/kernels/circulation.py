@@ -51,6 +51,11 @@ The heading follows from two quadratures done exactly: ``int sin theta dt = (nu 
 and, since ``d/dt log theta' = -A cos theta``, ``int cos theta dt = -(1/A) log(theta'(t)/theta'(0))``.
 With ``chi = 0`` they reduce to eqs. (20)-(22) of [1].
 
+Everything here was derived for this library; the text of [2] (whose abstract states the reduction to a
+2D system, its explicit integration and the critical energy) was not available to compare with. The
+checks are independent: a Lagrange--d'Alembert derivation with the generalised force (sympy), the generic
+EPS engine with the gyroscopic force, and DOP853 in every regime (``tests/circulation``).
+
 References
 ----------
 .. [1] Yu. N. Fedorov and L. C. Garcia-Naranjo, "The hydrodynamic Chaplygin sleigh",

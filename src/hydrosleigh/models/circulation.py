@@ -40,8 +40,6 @@ from ..errors import HydrosleighError
 from ..forces import GyroscopicForce
 from ..kernels import circulation as kc
 from ..kernels import circulation_paths as kp
-from ..shapes import Circle, Ellipse, Superellipse
-from ..sleigh import EllipticSleigh
 from ..sleigh.asymptotics import Asymptotics, asymptotic_data
 from ..sleigh.planar import PlanarSleigh
 from ..sleigh.planar_inertia import PlanarInertia
@@ -89,29 +87,13 @@ def conformal_center_value(value, name: str = "conformal_center") -> tuple[float
 
 
 def shape_conformal_center(geometry) -> tuple[float, float]:
-    """The conformal centre of a sleigh geometry's profile, in blade axes relative to P.
-
-    A profile symmetric under the half-turn about a point has its conformal centre there (the exterior
-    map ``z = C w + c0 + c1/w + ...`` commutes with ``z -> 2p - z``, ``w -> -w``, so ``c0 = p``): the centre
-    of an :class:`~hydrosleigh.EllipticSleigh` (its map ``z = c + e^{i theta}((A+B)/2 w + (A-B)/(2w))``
-    has constant term ``c``), and of an ellipse, circle or superellipse ``shape`` of a
-    :class:`~hydrosleigh.RigidSleigh` (shapes are given in the blade frame). Other profiles need the
-    boundary-integral conformal centre (:mod:`hydrosleigh.inertia.conformal`).
-    """
-    if isinstance(geometry, EllipticSleigh):
-        return conformal_center_value(geometry.center)
-    shape = getattr(geometry, "shape", None)
-    if shape is None:
+    """The conformal centre of a sleigh geometry's profile (``geometry.conformal_center()`` of an
+    :class:`~hydrosleigh.EllipticSleigh` or :class:`~hydrosleigh.RigidSleigh`), in blade axes relative
+    to P; an error naming the missing profile when there is none."""
+    conformal = getattr(geometry, "conformal_center", None)
+    if conformal is None:
         raise HydrosleighError("circulation needs a profile: give a [shape] (or [inertia] with conformal_center)")
-    if isinstance(shape, Circle | Ellipse | Superellipse):
-        return conformal_center_value(shape.center)
-    try:
-        from ..inertia.conformal import conformal_center
-    except ImportError:
-        raise HydrosleighError(
-            f"the conformal centre of a {type(shape).__name__} profile is not available in this version; give the "
-            "total tensor in [inertia] with conformal_center") from None
-    return conformal_center_value(conformal_center(shape))
+    return conformal_center_value(conformal())
 
 
 def circulatory_force(circulation: float, density: float = 1.0, conformal_center=(0.0, 0.0)) -> GyroscopicForce:
@@ -155,6 +137,12 @@ class CirculationSleigh:
         object.__setattr__(self, "circulation", finite_float(self.circulation, "circulation"))
         object.__setattr__(self, "density", finite_float(self.density, "density", nonnegative=True))
         object.__setattr__(self, "conformal_center", conformal_center_value(self.conformal_center))
+
+    @classmethod
+    def from_geometry(cls, geometry) -> CirculationSleigh:
+        """The sleigh of an :class:`~hydrosleigh.EllipticSleigh` or :class:`~hydrosleigh.RigidSleigh`: its
+        total tensor, circulation, density and the conformal centre of its profile."""
+        return cls(geometry.total_inertia(), geometry.circulation, geometry.density, shape_conformal_center(geometry))
 
     # -- parameters ---------------------------------------------------------------------------------
     @property

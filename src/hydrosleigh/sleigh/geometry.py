@@ -16,7 +16,7 @@ from .._validate import finite_float, finite_vector
 from ..errors import ShapeError
 from ..inertia.added.ellipse import ellipse_added_inertia
 from ..inertia.rigid import planar_rigid_inertia
-from ..shapes import PLANAR_SHAPES
+from ..shapes import PLANAR_SHAPES, Circle, Ellipse, Superellipse
 from .planar_inertia import PlanarInertia
 
 
@@ -37,6 +37,9 @@ class RigidSleigh:
         :func:`hydrosleigh.inertia.added.added_inertia`. ``None`` means no fluid.
     density : float
         Fluid density per unit area (``0`` means no fluid).
+    circulation : float
+        Circulation ``Gamma`` around the profile, counterclockwise positive (issue 11; the sleigh with
+        circulation is :class:`hydrosleigh.models.circulation.CirculationSleigh`).
     """
 
     mass: float
@@ -44,6 +47,7 @@ class RigidSleigh:
     center_of_mass: tuple = (0.0, 0.0)
     shape: object = None
     density: float = 1.0
+    circulation: float = 0.0
 
     def __post_init__(self):
         object.__setattr__(self, "mass", finite_float(self.mass, "mass", positive=True))
@@ -51,6 +55,7 @@ class RigidSleigh:
         com = finite_vector(self.center_of_mass, "center_of_mass", 2)
         object.__setattr__(self, "center_of_mass", (float(com[0]), float(com[1])))
         object.__setattr__(self, "density", finite_float(self.density, "density", nonnegative=True))
+        object.__setattr__(self, "circulation", finite_float(self.circulation, "circulation"))
         if self.shape is not None and not isinstance(self.shape, PLANAR_SHAPES):
             raise ShapeError(f"shape: a planar sleigh needs a 2D shape, got {type(self.shape).__name__}")
 
@@ -70,6 +75,24 @@ class RigidSleigh:
         """Body plus fluid, ``I = I_B + I_F``, about P in blade axes."""
         return PlanarInertia.from_matrix(self.body_inertia() + self.added_inertia())
 
+    def conformal_center(self) -> tuple[float, float]:
+        """The profile's conformal centre in blade axes relative to P (where the circulation's force acts).
+
+        A shape symmetric under the half-turn about a point (ellipse, circle, superellipse) has it there:
+        the exterior map ``z = C w + c0 + c1/w + ...`` commutes with that symmetry, so ``c0`` is the point.
+        Other shapes: the boundary-integral centre of :func:`hydrosleigh.inertia.conformal.conformal_center`
+        (the shape is given in the blade frame, so no transport is needed).
+        """
+        if self.shape is None:
+            raise ShapeError("conformal_center: circulation needs a profile (a shape)")
+        if isinstance(self.shape, Circle | Ellipse | Superellipse):
+            centre = finite_vector(self.shape.center, "shape.center", 2)
+        else:
+            from ..inertia.conformal import conformal_center
+
+            centre = conformal_center(self.shape)
+        return float(centre[0]), float(centre[1])
+
 
 @dataclass(frozen=True)
 class EllipticSleigh:
@@ -87,6 +110,8 @@ class EllipticSleigh:
         Body coordinates of the ellipse's centre (``(0, 0)``: P at the centre, Fig. 1a).
     density : float
         Fluid density per unit area.
+    circulation : float
+        Circulation ``Gamma`` around the ellipse, counterclockwise positive (issue 11).
     """
 
     semi_axes: tuple
@@ -96,6 +121,7 @@ class EllipticSleigh:
     blade_angle: float = 0.0
     center: tuple = (0.0, 0.0)
     density: float = 1.0
+    circulation: float = 0.0
     _rigid: RigidSleigh = field(init=False, repr=False, compare=False)
 
     def __post_init__(self):
@@ -108,8 +134,8 @@ class EllipticSleigh:
         object.__setattr__(self, "blade_angle", finite_float(self.blade_angle, "blade_angle"))
         centre = finite_vector(self.center, "center", 2)
         object.__setattr__(self, "center", (float(centre[0]), float(centre[1])))
-        rigid = RigidSleigh(self.mass, self.inertia, self.center_of_mass, None, self.density)
-        for name in ("mass", "inertia", "center_of_mass", "density"):
+        rigid = RigidSleigh(self.mass, self.inertia, self.center_of_mass, None, self.density, self.circulation)
+        for name in ("mass", "inertia", "center_of_mass", "density", "circulation"):
             object.__setattr__(self, name, getattr(rigid, name))
         object.__setattr__(self, "_rigid", rigid)
 
@@ -120,6 +146,11 @@ class EllipticSleigh:
 
     def body_inertia(self) -> np.ndarray:
         return self._rigid.body_inertia()
+
+    def conformal_center(self) -> tuple[float, float]:
+        """The ellipse's centre: the constant term of its exterior map
+        ``z = c + e^{-i theta}((A + B)/2 w + (A - B)/(2w))`` (blade axes, relative to P)."""
+        return self.center
 
     def added_inertia(self) -> np.ndarray:
         """Eq. (15) of [1]_, rotational entry corrected to ``rho pi (A^2-B^2)^2/8`` (the paper prints ``/4``),
