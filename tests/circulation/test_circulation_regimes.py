@@ -186,3 +186,20 @@ def test_critical_loop_with_a_straight_line_limit():
     assert np.max(np.hypot(run.x - ref[:, 3], run.y - ref[:, 4])) < 1e-9 * np.abs(ref[:, 3:]).max()
     assert np.max(np.abs(run.phi - ref[:, 2])) < 1e-9 * (1 + np.abs(ref[:, 2]).max())
     assert np.all(np.isfinite(sleigh.trajectory(-omega_t, -v1_t, np.array([-1e8, 1e8])).position))
+
+
+def test_batch_asymptotics_over_arrays_of_circulation(rng):
+    """Arrays of circulation and conformal centres: the closed-form fields equal the single ones."""
+    from hydrosleigh.models.circulation import batch_asymptotics
+
+    inertia = PlanarInertia(J=2.0, L1=0.6, L2=0.2, M=3.0, N=4.0, Z=0.5)
+    gammas = np.linspace(-3.0, 3.0, 13)
+    centres = np.column_stack([np.linspace(0.1, 0.9, 13), np.full(13, 0.2)])
+    data = batch_asymptotics(inertia, gammas, 0.4, -0.3, density=1.1, conformal_center=centres)
+    assert set(data["motion"]) >= {"periodic", "asymptotic"}
+    for k, (gamma, centre) in enumerate(zip(gammas, centres, strict=True)):
+        single = CirculationSleigh(inertia, gamma, 1.1, tuple(centre)).asymptotics(0.4, -0.3)
+        assert data["motion"][k] == single.motion
+        for key in ("period", "rotation_per_period", "past_radius", "future_radius", "critical_energy"):
+            value = getattr(single, key)
+            assert (np.isnan(data[key][k]) if value is None else np.isclose(data[key][k], value, rtol=1e-13))

@@ -87,6 +87,7 @@ __all__ = [
     "period",
     "rotation_per_period",
     "limit_velocities",
+    "closed_form_data",
 ]
 
 #: Motion codes of :func:`parameters`, indexing their names.
@@ -384,3 +385,24 @@ def limit_velocities(prm: Parameters):
     c_future = np.where(critical, 0.0, prm.rate / safe_a)
     s_lim = np.where(critical, prm.branch, prm.nu / safe_a)
     return velocities(prm, -c_future, s_lim), velocities(prm, c_future, s_lim)
+
+
+def _radius(omega, v1):
+    return np.where(omega != 0.0, np.abs(v1 / _safe(omega)), np.nan)
+
+
+def closed_form_data(J, L1, L2, M, Z, chi, omega0, v10) -> dict:
+    """The closed-form asymptotic data of many motions at once (broadcasting arrays; ``nan`` where
+    undefined): ``motion`` codes, ``energy``, ``critical_energy``, ``A``, ``period``,
+    ``rotation_per_period``, ``past_radius``, ``future_radius`` (equilibria: ``|v10/omega0|``)."""
+    arrays = np.broadcast_arrays(*(np.asarray(a, dtype=np.float64) for a in (J, L1, L2, M, Z, chi, omega0, v10)))
+    J, L1, L2, M, Z, chi, omega0, v10 = arrays
+    prm = parameters(J, L1, L2, M, Z, chi, omega0, v10)
+    (w_past, v_past), (w_future, v_future) = limit_velocities(prm)
+    limits = (prm.motion == ASYMPTOTIC) | (prm.motion == CRITICAL)
+    on_line = prm.motion == EQUILIBRIUM
+    past = np.where(limits, _radius(w_past, v_past), np.where(on_line, _radius(omega0, v10), np.nan))
+    future = np.where(limits, _radius(w_future, v_future), np.where(on_line, _radius(omega0, v10), np.nan))
+    return dict(motion=prm.motion, energy=energy(J, L2, M, omega0, v10),
+                critical_energy=critical_energy(J, L1, L2, M, Z, chi), A=prm.A, period=period(prm),
+                rotation_per_period=rotation_per_period(prm), past_radius=past, future_radius=future)
