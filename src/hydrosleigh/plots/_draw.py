@@ -39,7 +39,7 @@ def figure_and_axes(ax, figsize=(6.0, 5.0)):
 
 def to_space(points, phi: float, x: float, y: float) -> np.ndarray:
     """Space coordinates of body points ``points`` (shape (n, 2)) for the configuration ``(phi, x, y)``."""
-    g = group_matrix([phi, x, y])
+    g = group_matrix(np.array([phi, x, y], dtype=np.float64))
     return np.asarray(points, dtype=np.float64) @ g[:2, :2].T + g[:2, 2]
 
 
@@ -94,7 +94,7 @@ SENSE_ARROW_ANGLES = (-1.2, 1.2)  # radians from the side facing away from the o
 
 def rotation_sign(name: str | None) -> float:
     """+1 for ``"counterclockwise"``, -1 for ``"clockwise"``, 0 otherwise (straight or no motion)."""
-    return {"counterclockwise": 1.0, "clockwise": -1.0}.get(name, 0.0)
+    return {"counterclockwise": 1.0, "clockwise": -1.0}.get(name or "", 0.0)
 
 
 def _sense_arrows(ax, centre, radius: float, sign: float, colour: str, name: str, away_from) -> list:

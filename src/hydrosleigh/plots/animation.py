@@ -28,11 +28,11 @@ def _writer(suffix: str, fps: float):
     if suffix not in WRITERS:
         raise HydrosleighError(f"animation: output must end in {' or '.join(WRITERS)}, got {suffix or 'no suffix'!r}")
     if suffix == ".gif":
-        return animation.PillowWriter(fps=fps)
+        return animation.PillowWriter(fps=fps)  # type: ignore[arg-type]  # matplotlib takes any positive fps
     if not animation.FFMpegWriter.isAvailable():
         raise OptionalDependencyError("animation: writing .mp4 needs ffmpeg on PATH "
                                       "(e.g. apt-get install ffmpeg); write a .gif instead")
-    return animation.FFMpegWriter(fps=fps)
+    return animation.FFMpegWriter(fps=fps)  # type: ignore[arg-type]
 
 
 def _limits(trajectory, asymptotics, margin: float):

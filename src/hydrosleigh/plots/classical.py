@@ -87,7 +87,7 @@ def limit_lines(case: ClassicalCase, trajectory):
     line passes through the path's end point on that side (``|T| = FAR_SPAN``, on the line to rounding).
     """
     sol = case.sleigh().solution(case.omega0, case.v10)
-    speed = sol.A * sol.beta
+    speed = sol.A * float(sol.beta or 0.0)  # beta = D L1 / E is defined whenever Z = 0 and L1 != 0
     lines = []
     for heading, sign, index in zip(limit_headings(sol), (-1.0, 1.0), (0, -1), strict=True):
         direction = np.sign(sign * speed) * np.array([np.cos(heading), np.sin(heading)])

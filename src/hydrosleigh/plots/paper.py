@@ -55,7 +55,7 @@ def fig2_motion(samples: int = 1500):
     if sol.regime != TRANSITION:  # pragma: no cover - fixed parameters
         raise RuntimeError("Fig. 2 initial data do not give a transition")
     asymptotics = sleigh.asymptotics(*FIG2_INITIAL)
-    period = 2.0 * np.pi / abs(sol.A * sol.alpha)  # of the limit rotation omega -> A alpha
+    period = 2.0 * np.pi / abs(sol.A * float(sol.alpha or 0.0))  # of the limit rotation omega -> A alpha
     span = 4.0 / sol.A + FIG2_TURNS * period
     t = np.linspace(sol.time_shift - span, sol.time_shift + span, samples)
     return sleigh, sleigh.trajectory(*FIG2_INITIAL, t), asymptotics
@@ -99,7 +99,7 @@ def _fig3(out: Path, fmt: str):
         figure = classical_figure(case)
         name = f"fig3{letter}_classical.{fmt}"
         save_figure(figure, out / name)
-        angle = case.sleigh().asymptotics(case.omega0, case.v10).turning_angle
+        angle = float(case.sleigh().asymptotics(case.omega0, case.v10).turning_angle or 0.0)  # Z = 0: defined
         captions.append(PaperFigure(name, f"Fig. 3({letter}): classical sleigh (Z = 0, no fluid), path of the "
                                     f"contact point; turning angle Delta phi = sigma c1 pi = {angle:.6g} "
                                     f"= {angle / np.pi:.4g} pi. {case.describe()}."))

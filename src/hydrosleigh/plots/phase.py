@@ -122,7 +122,7 @@ def phase_portrait(sleigh, initial_states=None, *, ax=None, equilibrium_markers:
             continue
         ax.plot(*curve, color=PATH_COLOR, linewidth=1.3, gid=f"phase-trajectory-{k}")
         for index in (len(curve[0]) // 3, 2 * len(curve[0]) // 3):
-            _arrow(ax, *curve, index, PATH_COLOR)
+            _arrow(ax, curve[0], curve[1], index, PATH_COLOR)
     ax.plot(*np.asarray(states, dtype=np.float64).reshape(-1, 2).T, linestyle="none", marker=".", color="black",
             gid="initial-states", label="initial states (t = 0)")
     ax.set(xlim=(-extent, extent), ylim=(-extent, extent), xlabel=r"$\omega$", ylabel=r"$v_1$",
