@@ -11,6 +11,7 @@ from .explicit import ExplicitSolution, explicit_solution, solution_constants
 from .geometry import EllipticSleigh, RigidSleigh
 from .planar import PlanarSleigh
 from .planar_inertia import PlanarInertia
+from .records import Regime, SolutionArrays
 
 __all__ = [
     "Asymptotics",
@@ -18,7 +19,9 @@ __all__ = [
     "ExplicitSolution",
     "PlanarInertia",
     "PlanarSleigh",
+    "Regime",
     "RigidSleigh",
+    "SolutionArrays",
     "center_distance",
     "explicit_solution",
     "limit_radius",

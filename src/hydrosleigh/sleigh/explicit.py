@@ -127,7 +127,7 @@ class ExplicitSolution:
         n = self.inertia.normalised
         values = np.array([self.A, self.tau0, self.sigma, self.alpha, self.beta, self.c1, self.c2, n.Z, n.L1,
                            ks.reduced_determinant(n.J, n.L2, n.M), self.phi0, x0, y0], dtype=np.float64)
-        return SolutionArrays(*values[:, None])
+        return SolutionArrays.from_rows(values[:, None])
 
 
 def explicit_solution(inertia: PlanarInertia, omega0: float, v10: float, phi0: float = 0.0) -> ExplicitSolution:

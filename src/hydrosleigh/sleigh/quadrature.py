@@ -58,14 +58,14 @@ def _group_basis_T(group: int) -> np.ndarray:
 
 
 class Integrand:
-    """:func:`~hydrosleigh.kernels.positions.integrand` of ``n`` solutions, parameters ``(n,)``, called on
-    nodes ``(n, P, K)``; returns both components stacked, ``(2, n, P, K)``."""
+    """:func:`~hydrosleigh.kernels.positions.integrand` of ``n`` solutions, parameters ``(n,)`` or ``(n, 1)``
+    (or floats for one), called on nodes ``(n, P, K)``; returns both components stacked, ``(2, n, P, K)``."""
 
     def __init__(self, sigma_c1, alpha, offset_phi, line, beta, sigma_c2):
-        k3 = lambda a: np.asarray(a)[:, None, None]  # noqa: E731 - (n,) parameters against (n, P, K) nodes
+        k3 = lambda a: np.reshape(a, (-1, 1, 1))  # noqa: E731 - (n,) parameters against (n, P, K) nodes
         self.args = tuple(k3(a) for a in (sigma_c1, alpha, offset_phi, line, beta, sigma_c2))
         self.any_line = bool(np.any(line))
-        self.widths = kp.panel_width(alpha, sigma_c1)
+        self.widths = np.reshape(kp.panel_width(alpha, sigma_c1), -1)
 
     def __call__(self, s):
         if self.any_line:

@@ -83,6 +83,15 @@ class SolutionArrays:
         for name, value in zip(_NAMES, values, strict=True):
             object.__setattr__(self, name, value if value.flags.c_contiguous else np.ascontiguousarray(value))
 
+    @classmethod
+    def from_rows(cls, rows: np.ndarray) -> SolutionArrays:
+        """The record whose fields are the rows of a ``(13, n)`` float64 C-contiguous array, in declaration
+        order (no conversions: the internal fast path of the single-case API)."""
+        record = object.__new__(cls)
+        for name, row in zip(_NAMES, rows, strict=True):
+            object.__setattr__(record, name, row)
+        return record
+
     def __len__(self) -> int:
         return self.A.shape[0]
 

@@ -119,22 +119,25 @@ def _states(sol: SolutionArrays, t: np.ndarray, engine: str):
 
 
 def _numpy_states(sol: SolutionArrays, t: np.ndarray):
-    sigma_c1, sigma_c2, offset_phi = _heading_constants(sol)
-    offset, scale = ks.point_c(sol.sigma, sol.Z, sol.L1, sol.D)
-    cx0, cy0 = ks.body_point(sol.x0, sol.y0, sol.phi0, offset)
-    col = lambda a: np.asarray(a)[:, None]  # noqa: E731
-    A, alpha = col(sol.A), col(sol.alpha)
-    T = A * t + col(sol.tau0)  # (n, m)
-    phi, sech = ks.heading(T, col(sigma_c1), alpha, col(offset_phi))
-    u_omega, u_v1 = ks.unit_velocities(alpha, col(sol.beta), col(sigma_c1), col(sigma_c2), np.tanh(T), sech)
+    # per-solution constants against (n, m) samples: columns, or floats for one solution (cheaper than
+    # NumPy calls on one-element arrays)
+    col = (lambda a: float(a[0])) if len(sol) == 1 else (lambda a: a[:, None])  # noqa: E731
+    A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0 = (col(a) for a in sol.arrays())
+    sigma_c1, sigma_c2 = sigma * c1, sigma * c2
+    offset_phi = ks.heading_offset(tau0, sigma_c1, alpha, phi0)
+    offset, scale = ks.point_c(sigma, Z, L1, D)
+    cx0, cy0 = ks.body_point(x0, y0, phi0, offset)
+    T = A * (t if t.ndim == 2 else t[None, :]) + tau0  # (n, m)
+    phi, sech = ks.heading(T, sigma_c1, alpha, offset_phi)
+    u_omega, u_v1 = ks.unit_velocities(alpha, beta, sigma_c1, sigma_c2, np.tanh(T), sech)
     line = sol.Z == 0.0
-    integrand = q.Integrand(sigma_c1, sol.alpha, offset_phi, line, sol.beta, sigma_c2)
+    integrand = q.Integrand(sigma_c1, alpha, offset_phi, line, beta, sigma_c2)
     drift, clamped = _drift(integrand, sol.A, sol.tau0, T, t)
-    x, y = ks.body_point(drift[0] * col(scale) + col(cx0), drift[1] * col(scale) + col(cy0), phi, -col(offset))
+    x, y = ks.body_point(drift[0] * scale + cx0, drift[1] * scale + cy0, phi, -offset)
     if clamped and np.any(line):  # Z = 0 past the cut: straight lines with the limit speed A beta sign(T)
         beyond = line[:, None] & (np.abs(T) > T_CUT)
         if np.any(beyond):
-            travel = np.where(beyond, (T - kp.clamp(T)) * (col(sol.beta) * np.sign(T)), 0.0)
+            travel = np.where(beyond, (T - kp.clamp(T)) * (beta * np.sign(T)), 0.0)
             dx, dy = kp.along_heading(travel, phi)
             x, y = x + dx, y + dy
     return [A * u_omega, A * u_v1, phi, x, y]
