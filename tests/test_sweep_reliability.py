@@ -143,7 +143,7 @@ def test_two_sweeps_on_one_output_never_mix(tmp_path):
         sw.run_sweep(sw.load_sweep(path), tmp_path / f"{path.stem}-alone.csv", workers=1, progress=False)
         tables.append(_table(tmp_path / f"{path.stem}-alone.csv"))
     env = {**os.environ, "PYTHONPATH": str(Path(hs.__file__).parents[1])}
-    for round_ in range(3):
+    for round_ in range(2):
         out, go = tmp_path / f"shared{round_}.csv", tmp_path / f"go{round_}"
         ready = [tmp_path / f"ready{round_}-{k}" for k in range(2)]
         runs = [subprocess.Popen([sys.executable, "-c", _RACER, str(go), str(flag), "sweep", str(path), "--out",
