@@ -5,7 +5,9 @@ Run: ``PYTHONPATH=src python benchmarks/bench_added_inertia.py`` for the tables 
 
 * the ellipse A/B = 2, off-centre and rotated, against the closed form (Lamb § 72);
 * the square of side 2, against the exact Schwarz-Christoffel m11 (rotational entry against the finest run);
-* a NACA 0012 foil, against its finest run (4096 nodes).
+* a NACA 0012 foil, against its finest run (4096 nodes);
+* regular polygons of 20 to 2000 vertices (adaptive solves, collinear vertices merged, near-flat vertices
+  ungraded), against their exact Schwarz-Christoffel added mass ``rho (2 pi C^2 - A)``.
 
 Each row is the best of several runs of a full solve (discretise, assemble, LU, tensor). The SciPy baseline
 of the same run is one dense LU factorisation (``scipy.linalg.lu_factor``) of an N x N matrix, the floor
@@ -24,7 +26,7 @@ import time
 
 import numpy as np
 from scipy.linalg import lu_factor
-from scipy.special import beta
+from scipy.special import beta, gamma
 
 from hydrosleigh.inertia.added import added_inertia, ellipse_added_inertia
 from hydrosleigh.inertia.added.boundary_integral import discretize, solve_added_inertia
@@ -64,6 +66,27 @@ def table(title: str, run, counts, reference, repeats: int = 5) -> None:
         baseline = lu_baseline(n, repeats if n <= 1024 else 1)
         error = np.max(np.abs(tensor - reference)) / np.max(np.abs(reference))
         print(f"{n:7d} {1e3 * elapsed:10.2f} {1e3 * baseline:9.2f} {elapsed / baseline:6.1f} {error:11.2e}")
+
+
+def regular_polygon(n: int) -> Polygon:
+    angles = 2.0 * np.pi * np.arange(n) / n
+    return Polygon(np.column_stack([np.cos(angles), np.sin(angles)]))
+
+
+def regular_polygon_mass(n: int) -> float:
+    capacity = gamma(1.0 + 1.0 / n) / (gamma(1.0 - 1.0 / n) * gamma(1.0 + 2.0 / n))
+    return 2.0 * np.pi * capacity**2 - 0.5 * n * np.sin(2.0 * np.pi / n)
+
+
+def polygon_table(counts=(20, 64, 200, 500, 2000), repeats: int = 3) -> None:
+    print("\nRegular n-gons on the unit circle, adaptive solve (error of m11 vs Schwarz-Christoffel)")
+    print(f"{'vertices':>8s} {'nodes':>6s} {'time [ms]':>10s} {'estimate':>9s} {'rel. error':>11s}")
+    for n in counts:
+        shape = regular_polygon(n)
+        elapsed, result = best_time(lambda s=shape: added_inertia(s, method="boundary-integral"), repeats)
+        exact = regular_polygon_mass(n)
+        error = abs(result.matrix[1, 1] - exact) / exact
+        print(f"{n:8d} {result.nodes:6d} {1e3 * elapsed:10.1f} {result.error_estimate:9.1e} {error:11.2e}")
 
 
 def run() -> list[dict]:
@@ -116,6 +139,7 @@ def main() -> int:
     foil = Naca4("0012")
     table("NACA 0012, chord 1, graded mesh p = 8 (error vs 4096 nodes)", solver(foil),
           [256, 512, 1024, 2048], solver(foil)(4096), repeats=3)
+    polygon_table()
     return 0
 
 

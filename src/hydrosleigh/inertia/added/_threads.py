@@ -28,7 +28,8 @@ from ...errors import HydrosleighError, OptionalDependencyError
 __all__ = ["blas_threads", "default_blas_threads"]
 
 ENVIRONMENT = "HYDROSLEIGH_BLAS_THREADS"
-_PREFIXES = ("openblas", "scipy_openblas", "scipy_openblas64_", "openblas64_")
+_ENTRY_POINTS = tuple((f"{prefix}_get_num_threads{suffix}", f"{prefix}_set_num_threads{suffix}")
+                      for prefix in ("openblas", "scipy_openblas") for suffix in ("", "64_"))
 
 
 def default_blas_threads() -> int:
@@ -45,27 +46,30 @@ def default_blas_threads() -> int:
 
 @functools.cache
 def _openblas_controls() -> tuple:
-    """``(get, set)`` ctypes pairs of the OpenBLAS libraries mapped into this process (Linux only)."""
+    """``(get, set)`` ctypes pairs of the OpenBLAS libraries mapped into this process at the first call
+    (Linux only; NumPy's, which the solver uses, is loaded with NumPy)."""
     try:
         with open("/proc/self/maps", encoding="utf-8") as maps:
             paths = {line.split()[-1] for line in maps if "openblas" in line.lower() and ".so" in line}
     except OSError:
         return ()
-    controls = []
-    for path in sorted(paths):
-        try:
-            library = ctypes.CDLL(path)
-        except OSError:
-            continue
-        for prefix in _PREFIXES:
-            getter = getattr(library, f"{prefix}_get_num_threads", None)
-            setter = getattr(library, f"{prefix}_set_num_threads", None)
-            if getter is not None and setter is not None:
-                getter.restype = ctypes.c_int
-                setter.argtypes = [ctypes.c_int]
-                controls.append((getter, setter))
-                break
-    return tuple(controls)
+    return tuple(pair for path in sorted(paths) if (pair := _library_controls(path)) is not None)
+
+
+@functools.cache
+def _library_controls(path: str):
+    try:
+        library = ctypes.CDLL(path)
+    except OSError:
+        return None
+    for get_name, set_name in _ENTRY_POINTS:
+        getter = getattr(library, get_name, None)
+        setter = getattr(library, set_name, None)
+        if getter is not None and setter is not None:
+            getter.restype = ctypes.c_int
+            setter.argtypes = [ctypes.c_int]
+            return getter, setter
+    return None
 
 
 @contextlib.contextmanager

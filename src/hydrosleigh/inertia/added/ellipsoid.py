@@ -33,7 +33,6 @@ the elliptic disk ``c = 0`` (``gamma_0 = 2``, ``c^2 q_c = 0``; the circular disk
 from __future__ import annotations
 
 import numpy as np
-from scipy.special import elliprd
 
 from ..transport import transport_spatial
 
@@ -42,6 +41,8 @@ __all__ = ["ellipsoid_coefficients", "ellipsoid_added_inertia_principal", "ellip
 
 def _reduced_coefficients(semi_axes) -> np.ndarray:
     """``q_i = alpha_i / (abc)`` for each axis (``inf`` for a zero semi-axis)."""
+    from scipy.special import elliprd  # lazily: scipy.special costs a tenth of a second at import
+
     squares = np.asarray(semi_axes, dtype=np.float64) ** 2
     q = np.full(3, np.inf)
     for i in range(3):
