@@ -1,4 +1,10 @@
-"""Rigid-body inertia tensors about the body frame's origin."""
+"""Rigid-body inertia tensors about the body frame's origin.
+
+References
+----------
+.. [1] Yu. N. Fedorov and L. C. Garcia-Naranjo, "The hydrodynamic Chaplygin sleigh",
+   J. Phys. A: Math. Theor. 43 (2010) 434013, arXiv:1004.4484.
+"""
 
 from __future__ import annotations
 
@@ -8,7 +14,7 @@ from .transport import transport_planar, transport_spatial
 
 
 def planar_rigid_inertia(mass: float, inertia: float, center_of_mass) -> np.ndarray:
-    """The body tensor of eq. (E:Inertia_Matrices_2D) of the reference paper.
+    """The body tensor of eq. (7) of [1].
 
     .. math::
         \\mathbb I_B = \\begin{pmatrix} \\mathcal I + m(a^2+b^2) & -mb & ma \\\\ -mb & m & 0 \\\\
@@ -20,7 +26,7 @@ def planar_rigid_inertia(mass: float, inertia: float, center_of_mass) -> np.ndar
 
 
 def spatial_rigid_inertia(mass: float, inertia_tensor, center_of_mass) -> np.ndarray:
-    """The 6x6 ``[[I_B, K_B], [K_B^T, m 1]]`` of eq. (E:Body_Energy_in_terms_of_velocities).
+    """The 6x6 ``[[I_B, K_B], [K_B^T, m 1]]`` of eq. (2) of [1].
 
     ``inertia_tensor`` is the 3x3 tensor about the centre of mass in body axes.
     """

@@ -8,7 +8,12 @@ turned by ``rotation`` from the body axes. The velocity of O in its own axes is 
 .. math:: \\mathbb I_P = T^T\\, \\mathbb I_O\\, T .
 
 The same map moves the body's and the fluid's parts: applied to ``diag(I, m, m)`` at the centre of mass
-``(a, b)`` it gives the paper's rigid-body tensor (eq. E:Inertia_Matrices_2D).
+``(a, b)`` it gives the rigid-body tensor of eq. (7) of [1].
+
+References
+----------
+.. [1] Yu. N. Fedorov and L. C. Garcia-Naranjo, "The hydrodynamic Chaplygin sleigh",
+   J. Phys. A: Math. Theor. 43 (2010) 434013, arXiv:1004.4484.
 """
 
 from __future__ import annotations

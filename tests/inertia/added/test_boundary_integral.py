@@ -91,8 +91,8 @@ def test_every_ellipse_entry_matches_the_closed_form(semi_axes, center, orientat
 
 
 def test_the_rotational_entry_is_rho_pi_over_8_not_the_papers_over_4():
-    """Verdict on eq. (E:Added_Inertia_Ellipse_Rot_Axes): the paper's rho pi (A^2-B^2)^2/4 is twice too large;
-    the paper's translational and coupling entries M, N, Z are right."""
+    """Verdict on eq. (15) of the reference paper (Fedorov & Garcia-Naranjo 2010): its
+    rho pi (A^2-B^2)^2/4 is twice too large; the paper's translational and coupling entries M, N, Z are right."""
     a, b, theta, density = 2.0, 1.0, 0.6, 1.0
     numeric = added_inertia(Ellipse((a, b), orientation=-theta), density, method="boundary-integral").matrix
     lamb = density * np.pi * (a**2 - b**2) ** 2 / 8.0

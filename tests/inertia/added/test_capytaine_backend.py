@@ -14,7 +14,7 @@ from hydrosleigh.shapes import Ellipsoid
 
 def test_missing_capytaine_gives_the_install_command(monkeypatch):
     monkeypatch.setitem(sys.modules, "capytaine", None)  # makes `import capytaine` raise ImportError
-    with pytest.raises(OptionalDependencyError, match=r"pip install hydrosleigh\[bem3d\]"):
+    with pytest.raises(OptionalDependencyError, match=r'pip install "hydrosleigh\[bem3d\]"'):
         import_capytaine()
     with pytest.raises(OptionalDependencyError):
         added_inertia(Ellipsoid((2.0, 1.0, 0.5)), method="capytaine")

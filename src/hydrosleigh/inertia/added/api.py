@@ -1,8 +1,10 @@
 """One entry point for the added inertia of any shape: :func:`added_inertia`.
 
 The result is the symmetric tensor of the fluid's kinetic energy ``T_F = 1/2 xi^T I_F xi`` about the body
-frame's origin, in body axes, with ``xi`` in the (omega, v) order of DESIGN.md: 3x3 for a planar shape
-(per unit length, density per unit area) and 6x6 for a spatial one.
+frame's origin, in body axes, with ``xi`` in the (omega, v) order: 3x3 for a planar shape (per unit
+length, density per unit area) and 6x6 for a spatial one. The closed forms are Lamb's (H. Lamb,
+*Hydrodynamics*, 6th ed., Cambridge University Press, 1932, §§ 72 and 115), the planar numerical
+solver a Nyström boundary integral (:mod:`.boundary_integral`), the spatial one Capytaine's panel method.
 
 ============  ========================================  ==================================================
 shape         "auto" / "closed-form"                    numerical

@@ -8,9 +8,10 @@ exterior Neumann problem
     \\Delta\\phi_k = 0 \\ \\text{outside } C, \\qquad \\partial_n\\phi_k = g_k, \\qquad
     (g_1, g_2, g_3) = \\big((x-x_0)n_2 - (y-y_0)n_1,\\; n_1,\\; n_2\\big), \\qquad \\phi_k = O(1/r),
 
-and the added inertia is ``m_jk = -rho \\oint_C phi_j g_k ds`` (the fluid's kinetic energy, Lamb §§ 44,
-72; Newman, *Marine Hydrodynamics*, 1977, § 4.13). Green's representation formula on C gives the direct
-second-kind equation (Colton & Kress, *Integral Equation Methods in Scattering Theory*, 1983, § 3.4)
+and the added inertia is ``m_jk = -rho \\oint_C phi_j g_k ds`` (the fluid's kinetic energy: H. Lamb,
+*Hydrodynamics*, 6th ed., 1932, §§ 44, 72; J. N. Newman, *Marine Hydrodynamics*, 1977, § 4.13).
+Green's representation formula on C gives the direct second-kind equation (D. Colton and R. Kress,
+*Integral Equation Methods in Scattering Theory*, Wiley, 1983, § 3.4)
 
 .. math::
     \\tfrac12\\phi(x) - \\oint_C \\partial_{n_y}G(x,y)\\,\\phi(y)\\,ds_y = -\\oint_C G(x,y)\\,g(y)\\,ds_y,

@@ -9,8 +9,9 @@ by about 1.4% on coarse meshes. The matrix is symmetrised, reordered from Capyta
 (surge, sway, heave, roll, pitch, yaw) to hydrosleigh's (omega, V), and moved from the rotation centre to
 the body origin with :func:`hydrosleigh.inertia.transport.transport_spatial`.
 
-Capytaine is imported inside the functions only (the package's import-linter contract exempts this one
-module); without it, :class:`~hydrosleigh.errors.OptionalDependencyError` says how to install it.
+Capytaine is imported inside the functions only, through :func:`hydrosleigh._optional.import_optional`;
+without it, :class:`~hydrosleigh.errors.OptionalDependencyError` gives the install command
+``pip install "hydrosleigh[bem3d]"``.
 """
 
 from __future__ import annotations
@@ -20,7 +21,7 @@ import logging
 
 import numpy as np
 
-from ...errors import OptionalDependencyError
+from ..._optional import import_optional
 from ..transport import transport_spatial
 
 __all__ = ["capytaine_added_inertia", "import_capytaine"]
@@ -29,14 +30,9 @@ _CAPYTAINE_ORDER = ("Roll", "Pitch", "Yaw", "Surge", "Sway", "Heave")  # (omega,
 
 
 def import_capytaine():
-    """Import Capytaine, or raise :class:`OptionalDependencyError` with the install command."""
-    try:
-        import capytaine
-    except ImportError as exc:
-        raise OptionalDependencyError(
-            "the 3D mesh added inertia needs Capytaine: pip install hydrosleigh[bem3d]"
-        ) from exc
-    return capytaine
+    """Import Capytaine, or raise :class:`~hydrosleigh.errors.OptionalDependencyError` with the install
+    command."""
+    return import_optional("capytaine", extra="bem3d", purpose="the added inertia of 3D meshes")
 
 
 @contextlib.contextmanager

@@ -5,15 +5,21 @@ About its centre and in its principal axes (major axis first) the ellipse with s
 .. math::
     \\mathbb I_F = \\rho\\pi\\,\\operatorname{diag}\\left(\\tfrac{(A^2-B^2)^2}{8},\\; B^2,\\; A^2\\right)
 
-in the (omega, v_major, v_minor) order (Lamb, *Hydrodynamics*, section 72; Newman, *Marine
-Hydrodynamics*, table 4.2; Korotkin, *Added Masses of Ship Structures*, section 2.1).
+in the (omega, v_major, v_minor) order (H. Lamb, *Hydrodynamics*, 6th ed., Cambridge University Press,
+1932, § 72; J. N. Newman, *Marine Hydrodynamics*, MIT Press, 1977, table 4.2; A. I. Korotkin, *Added
+Masses of Ship Structures*, Springer, 2009, § 2.1).
 
-.. note:: **Discrepancy with the reference paper.** Eq. (E:Added_Inertia_Ellipse_Rot_Axes) gives the
+.. note:: **Discrepancy with the reference paper.** Eq. (15) of [1] gives the
    rotational entry as ``rho pi (A^2 - B^2)^2 / 4``, twice the value above. The value 1/8 is confirmed
    independently by a plain panel solve (``tests/sleigh/test_added_inertia_panel.py``, within 0.5%), by the
    spectral boundary-integral solver (``tests/inertia/added/test_boundary_integral.py``, to 1e-10) and by
    the flat-plate limit ``rho pi A^4 / 8``. The paper's translational and coupling entries
    are right.
+
+References
+----------
+.. [1] Yu. N. Fedorov and L. C. Garcia-Naranjo, "The hydrodynamic Chaplygin sleigh",
+   J. Phys. A: Math. Theor. 43 (2010) 434013, arXiv:1004.4484.
 """
 
 from __future__ import annotations
@@ -45,8 +51,8 @@ def ellipse_added_inertia(semi_axes, density: float = 1.0, center=(0.0, 0.0), or
         Angle, counterclockwise, from the body axis E1 to the major axis. A sleigh's blade angle
         ``theta`` (from the major axis to E1) is ``-orientation``.
 
-    With the centre at the origin this is eq. (E:Added_Inertia_Ellipse_Rot_Axes) of the reference paper
-    with the rotational entry corrected (see the module note): for ``theta = -orientation``,
+    With the centre at the origin this is eq. (15) of [1] with the rotational entry corrected (see the
+    module note): for ``theta = -orientation``,
     ``M = rho pi (B^2 cos^2 theta + A^2 sin^2 theta)``, ``Z = rho pi (A^2 - B^2) sin(2 theta) / 2``,
     ``N = rho pi (A^2 cos^2 theta + B^2 sin^2 theta)``.
     """
