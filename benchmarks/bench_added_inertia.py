@@ -28,6 +28,7 @@ import numpy as np
 from scipy.linalg import lu_factor
 from scipy.special import beta, gamma
 
+from hydrosleigh.errors import HydrosleighError
 from hydrosleigh.inertia.added import added_inertia, ellipse_added_inertia
 from hydrosleigh.inertia.added.boundary_integral import discretize, solve_added_inertia
 from hydrosleigh.inertia.transport import transport_planar
@@ -78,12 +79,16 @@ def regular_polygon_mass(n: int) -> float:
     return 2.0 * np.pi * capacity**2 - 0.5 * n * np.sin(2.0 * np.pi / n)
 
 
-def polygon_table(counts=(20, 64, 200, 500, 2000), repeats: int = 3) -> None:
+def polygon_table(counts=(12, 64, 200, 500, 2000), repeats: int = 3) -> None:
     print("\nRegular n-gons on the unit circle, adaptive solve (error of m11 vs Schwarz-Christoffel)")
     print(f"{'vertices':>8s} {'nodes':>6s} {'time [ms]':>10s} {'estimate':>9s} {'rel. error':>11s}")
     for n in counts:
         shape = regular_polygon(n)
-        elapsed, result = best_time(lambda s=shape: added_inertia(s, method="boundary-integral"), repeats)
+        try:
+            elapsed, result = best_time(lambda s=shape: added_inertia(s, method="boundary-integral"), repeats)
+        except HydrosleighError as error:
+            print(f"{n:8d} {error}")
+            continue
         exact = regular_polygon_mass(n)
         error = abs(result.matrix[1, 1] - exact) / exact
         print(f"{n:8d} {result.nodes:6d} {1e3 * elapsed:10.1f} {result.error_estimate:9.1e} {error:11.2e}")
