@@ -127,6 +127,7 @@ class _Curve:
     origin: complex
     scale: float
     cautious: bool  # ungraded kinks: guard the estimate against two solves agreeing by accident
+    flat: int  # near-flat (ungraded) vertices
     what: str
 
 
@@ -153,8 +154,9 @@ def _prepare(boundary, grading: int) -> _Curve:
         minimum = boundary.minimum_nodes()
         corners = boundary.corners.size
         what = f"a polygon with {vertices.size} vertices ({corners} graded corners)"
+        flat = vertices.size - corners
         return _Curve(lambda n: discretize_polygon(unit, n, grading), minimum, max(64, 2 * minimum), 1e-6,
-                      origin, scale, corners < vertices.size, what)
+                      origin, scale, flat > 0, flat, what)
     if isinstance(boundary, SmoothBoundary):
         rtol = 1e-12 if boundary.smoothness == "analytic" else 1e-7
         minimum, start, what = 16, 32, "a smooth curve"
@@ -167,7 +169,7 @@ def _prepare(boundary, grading: int) -> _Curve:
     sample = discretize(boundary, max(256, minimum), grading)
     origin, scale = _centroid_and_size(sample.z, np.abs(sample.dz))
     return _Curve(lambda n: _normalised(discretize(boundary, n, grading), origin, scale), minimum, start, rtol,
-                  origin, scale, False, what)
+                  origin, scale, False, 0, what)
 
 
 def _count(value, name: str, lowest: int) -> int:
@@ -213,23 +215,32 @@ def _refine(curve: _Curve, nodes: int | None, rtol: float, max_nodes: int, threa
                                     f"give fewer sharp corners)")
     total = curve.start
     history = [solve(total // 2), solve(total)]
-    while (_estimate(history, curve.cautious)[1] > rtol or (curve.cautious and len(history) < 3)) and (
+    while (_estimate(history, curve.cautious, _away(total, curve))[1] > rtol or (
+            curve.cautious and len(history) < 3)) and (
             2 * total <= max_nodes):
         total *= 2
         history.append(solve(total))
     return history, total
 
 
-def _estimate(history: list, cautious: bool) -> tuple[np.ndarray, float]:
+def _away(total: int, curve: _Curve) -> bool:
+    return total >= 4 * curve.flat or 4 * total <= curve.flat
+
+
+def _estimate(history: list, cautious: bool, away: bool = False) -> tuple[np.ndarray, float]:
     """The best tensor of a refinement and its estimated relative error.
 
     Graded and smooth curves: the last solve, and the relative change of the last doubling (the coarser
     solve's error). Polygons with near-flat vertices (second order, :mod:`.polygon`): when the last two
     changes shrink by a factor between 2 and 8 (second order, as measured), the Richardson extrapolation
-    ``R_N = (4 m_N - m_{N/2}) / 3`` with three times the larger of the last change of ``R`` and a quarter of the
-    change before (the extrapolations converge at second order too; where a cell holds about one vertex
-    they can agree by accident, which the earlier change exposes); otherwise the last solve and the larger
-    of the last change and half the one before.
+    ``R_N = (4 m_N - m_{N/2}) / 3``. Its error is estimated by the last change of ``R`` when the changes of
+    ``R`` themselves shrink by at least 2.5 (about three times the error of ``R_N``, which converges at
+    second order too) and the node count is ``away`` from the vertex count (at least four times more, or
+    four times fewer, than the near-flat vertices), and otherwise by three times the larger of the last
+    change of ``R`` and the one before (where a cell holds about one vertex, successive ``R`` can agree by accident: measured on
+    regular polygons of 200 to 500 vertices at 256 nodes, the error then reaches three times the last
+    change). Without second-order behaviour: the last solve and the larger of the last change and half the
+    one before.
     """
     last = _relative_change(history[-2], history[-1])
     if not cautious or len(history) < 3:
@@ -240,8 +251,9 @@ def _estimate(history: list, cautious: bool) -> tuple[np.ndarray, float]:
     tail = history[-4:]
     extrapolated = [(4.0 * fine - coarse) / 3.0 for coarse, fine in zip(tail[:-1], tail[1:], strict=True)]
     changes = [_relative_change(a, b) for a, b in zip(extrapolated[:-1], extrapolated[1:], strict=True)]
-    earlier = 0.25 * changes[-2] if len(changes) > 1 else 0.0
-    return extrapolated[-1], _RICHARDSON_SAFETY * max(changes[-1], earlier)
+    if away and len(changes) > 1 and changes[-1] <= changes[-2] / 2.5:
+        return extrapolated[-1], changes[-1]
+    return extrapolated[-1], _RICHARDSON_SAFETY * max(changes)
 
 
 def _checked(unit: np.ndarray, error: float, curve: _Curve) -> np.ndarray:
@@ -320,7 +332,7 @@ def boundary_integral_added_inertia(boundary, density: float = 1.0, *, nodes: in
     rtol = curve.rtol if rtol is None else _tolerance(rtol)
     history, total = _refine(curve, nodes, rtol, max_nodes, blas_threads)
     if nodes is None:
-        best, error = _estimate(history, curve.cautious)
+        best, error = _estimate(history, curve.cautious, _away(total, curve))
     else:
         best, error = history[-1], _relative_change(*history[-2:])
     unit = _checked(best, error, curve)
