@@ -237,9 +237,9 @@ def _estimate(history: list, cautious: bool, away: bool = False) -> tuple[np.nda
     ``R`` themselves shrink by at least 2.5 (about three times the error of ``R_N``, which converges at
     second order too) and the node count is ``away`` from the vertex count (at least four times more, or
     four times fewer, than the near-flat vertices), and otherwise by three times the larger of the last
-    change of ``R`` and the one before (where a cell holds about one vertex, successive ``R`` can agree by accident: measured on
-    regular polygons of 200 to 500 vertices at 256 nodes, the error then reaches three times the last
-    change). Without second-order behaviour: the last solve and the larger of the last change and half the
+    change of ``R`` and the one before (where a cell holds about one vertex, successive ``R`` can agree
+    by accident: measured on regular polygons of 200 to 500 vertices at 256 nodes, the error then reaches
+    three times the last change). Without second-order behaviour: the last solve and the larger of the last change and half the
     one before.
     """
     last = _relative_change(history[-2], history[-1])
