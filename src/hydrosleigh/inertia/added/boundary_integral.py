@@ -239,8 +239,8 @@ def _estimate(history: list, cautious: bool, away: bool = False) -> tuple[np.nda
     four times fewer, than the near-flat vertices), and otherwise by three times the larger of the last
     change of ``R`` and the one before (where a cell holds about one vertex, successive ``R`` can agree
     by accident: measured on regular polygons of 200 to 500 vertices at 256 nodes, the error then reaches
-    three times the last change). Without second-order behaviour: the last solve and the larger of the last change and half the
-    one before.
+    three times the last change). Without second-order behaviour: the last solve and the larger of the
+    last change and half the one before.
     """
     last = _relative_change(history[-2], history[-1])
     if not cautious or len(history) < 3:
