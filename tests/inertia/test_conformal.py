@@ -121,9 +121,15 @@ def test_a_symmetric_foil_has_its_conformal_centre_on_the_chord(orientation):
 
 def test_symmetric_polygons_have_their_conformal_centre_on_the_axis():
     trapezoid = Polygon([(-2.0, 0.0), (2.0, 0.0), (1.0, 1.5), (-1.0, 1.5)])
-    assert abs(conformal_center(trapezoid, rtol=1e-8)[0]) < 1e-9  # tolerance: the solve's rtol
-    l_shape = conformal_center(Polygon([(0, 0), (2, 0), (2, 1), (1, 1), (1, 2), (0, 2)]), rtol=1e-8)
+    assert abs(conformal_center(trapezoid)[0]) < 1e-9  # tolerance: the default rtol for corners, 1e-8
+    l_shape = conformal_center(Polygon([(0, 0), (2, 0), (2, 1), (1, 1), (1, 2), (0, 2)]))
     assert l_shape[0] == pytest.approx(l_shape[1], abs=1e-8)
+    # a fine polygon (1000 vertices on an ellipse, second order): its centre, C and c1 near the ellipse's
+    t = np.linspace(0.0, 2.0 * np.pi, 1000, endpoint=False)
+    fine = exterior_map(Polygon(np.column_stack([2.0 * np.cos(t) + 0.3, np.sin(t) - 0.2])), terms=1)
+    assert abs(fine.c0 - (0.3 - 0.2j)) < 1e-6  # tolerance: the default rtol 1e-6 (symmetric: measured 1e-16)
+    # tolerance: the inscribed polygon lies inside the ellipse by up to pi^2 / (2 n^2) = 5e-6 of its size
+    assert fine.C == pytest.approx(1.5, rel=2e-5) and fine.coefficients[0] == pytest.approx(0.5, rel=2e-5)
 
 
 def test_translation_rotation_and_scaling_covariance():

@@ -145,6 +145,7 @@ class _Prepared:
     minimum: int
     origin: complex
     scale: float
+    rtol: float  # the default target
 
 
 def _prepare(shape, grading: int) -> _Prepared:
@@ -156,7 +157,9 @@ def _prepare(shape, grading: int) -> _Prepared:
         origin = complex(np.sum(0.5 * (vertices + np.roll(vertices, -1)) * lengths) / np.sum(lengths))
         scale = float(np.max(np.abs(vertices - origin)))
         unit = shape.scaled(origin, scale)
-        return _Prepared(lambda n: discretize_polygon(unit, n, grading), shape.minimum_nodes(), origin, scale)
+        kinked = shape.corners.size < vertices.size  # near-flat vertices: second order
+        return _Prepared(lambda n: discretize_polygon(unit, n, grading), shape.minimum_nodes(), origin, scale,
+                         1e-6 if kinked else 1e-8)
     boundary = shape.boundary() if isinstance(shape, PLANAR_SHAPES) else shape
     if not isinstance(boundary, SmoothBoundary | PiecewiseBoundary):
         names = ", ".join(s.__name__ for s in PLANAR_SHAPES)
@@ -173,7 +176,8 @@ def _prepare(shape, grading: int) -> _Prepared:
         n = discretize(boundary, total, grading)
         return Nodes((n.z - origin) / scale, n.dz / scale, n.d2z / scale, n.parameter, n.total, n.active)
 
-    return _Prepared(unit_nodes, minimum, origin, scale)
+    analytic = isinstance(boundary, SmoothBoundary) and boundary.smoothness == "analytic"
+    return _Prepared(unit_nodes, minimum, origin, scale, 1e-12 if analytic else 1e-8)
 
 
 def _solve(nodes: Nodes, terms: int) -> np.ndarray:
@@ -213,7 +217,7 @@ def _solve(nodes: Nodes, terms: int) -> np.ndarray:
     return np.concatenate([[capacity, center], coefficients[2:], [coefficients[0].real]])
 
 
-def exterior_map(shape, terms: int = 16, *, rtol: float = 1e-12, max_nodes: int = 4096,
+def exterior_map(shape, terms: int = 16, *, rtol: float | None = None, max_nodes: int = 4096,
                  grading: int = 8) -> ExteriorMap:
     """The exterior conformal map ``z = C w + c0 + sum_k c_k w^-k`` of a planar shape (module notes).
 
@@ -223,11 +227,14 @@ def exterior_map(shape, terms: int = 16, *, rtol: float = 1e-12, max_nodes: int 
         Body coordinates. Ellipses and circles take the closed form :func:`ellipse_exterior_map`.
     terms : int
         The number ``K`` of coefficients ``c_1 .. c_K`` (0 to 256).
-    rtol : float
-        Target relative change of ``(C, c0, c_k)`` (relative to ``C``) at a doubling of the nodes.
+    rtol : float, optional
+        Target relative change of ``(C, c0, c_k)`` (relative to ``C``) at a doubling of the nodes; by
+        default ``1e-12`` for analytic curves, ``1e-8`` for finitely smooth ones (``Points``) and for curves
+        with corners (polygons, NACA foils), which converge algebraically, and ``1e-6`` for polygons with
+        near-flat vertices (second order, :mod:`.added.polygon`).
     max_nodes : int
         Stop doubling here; :class:`~hydrosleigh.inertia.added.boundary_integral.ConvergenceError` if
-        ``rtol`` is not met (corners converge algebraically: pass a larger ``rtol`` such as ``1e-6``).
+        ``rtol`` is not met.
     grading : int
         Kress's grading order at corners (2 to 16).
 
@@ -239,7 +246,8 @@ def exterior_map(shape, terms: int = 16, *, rtol: float = 1e-12, max_nodes: int 
     if isinstance(terms, bool) or not isinstance(terms, int | np.integer) or not 0 <= terms <= 256:
         raise HydrosleighError(f"terms must be an integer from 0 to 256, got {terms!r}")
     terms = int(terms)
-    rtol, max_nodes = _tolerance(rtol), _count(max_nodes, "max_nodes", 32)
+    max_nodes = _count(max_nodes, "max_nodes", 32)
+    rtol = None if rtol is None else _tolerance(rtol)
     if isinstance(grading, bool) or not isinstance(grading, int) or not 2 <= grading <= 16:
         raise HydrosleighError(f"grading must be an integer from 2 to 16, got {grading!r}")
     if isinstance(shape, Circle):
@@ -248,6 +256,7 @@ def exterior_map(shape, terms: int = 16, *, rtol: float = 1e-12, max_nodes: int 
         exact = ellipse_exterior_map(shape.semi_axes, shape.center, shape.orientation)
         return ExteriorMap(exact.C, exact.c0, np.concatenate([exact.coefficients, np.zeros(terms)])[:terms])
     prepared = _prepare(shape, grading)
+    rtol = prepared.rtol if rtol is None else rtol
     total = max(64, 2 * prepared.minimum)
     if total > max_nodes:
         raise BoundaryIntegralError(f"max_nodes={max_nodes} is too small: the shape's corners need at least "
