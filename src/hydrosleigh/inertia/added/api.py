@@ -56,7 +56,9 @@ class AddedInertia:
     method : str
         The solver that ran: ``"closed-form"``, ``"boundary-integral"`` or ``"capytaine"``.
     error_estimate : float or None
-        Relative change at the last refinement (boundary integral), 0 for a closed form, ``None`` when
+        The boundary integral's estimated relative error (the change at the last refinement; for
+        polygons with near-flat vertices that of the Richardson extrapolation, see
+        :func:`~.boundary_integral.boundary_integral_added_inertia`), 0 for a closed form, ``None`` when
         unknown (Capytaine: the mesh decides; see its documentation).
     nodes : int or None
         Boundary nodes (boundary integral) or mesh faces (Capytaine).
@@ -141,7 +143,11 @@ def added_inertia(shape, density: float = 1.0, method: str = "auto", *, nodes: i
         integral (planar) or Capytaine (meshes).
     nodes, rtol, max_nodes :
         Boundary-integral controls (see
-        :func:`~hydrosleigh.inertia.added.boundary_integral.boundary_integral_added_inertia`).
+        :func:`~hydrosleigh.inertia.added.boundary_integral.boundary_integral_added_inertia`). A polygon
+        is solved with its collinear vertices merged and graded nodes at its true corners only
+        (:mod:`.polygon`). A refinement that misses ``rtol`` by ``max_nodes`` raises
+        :class:`~.boundary_integral.ConvergenceError`, and a tensor that is not finite or not positive
+        semidefinite :class:`~.boundary_integral.BoundaryIntegralError`: no such result is returned.
     mesh_resolution : (int, int)
         Divisions ``(polar, azimuthal)`` when an Ellipsoid is meshed for Capytaine.
     rotation_center : (3,), optional
