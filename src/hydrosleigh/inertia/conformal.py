@@ -42,8 +42,9 @@ import numpy as np
 from ..errors import HydrosleighError
 from ..shapes import PLANAR_SHAPES, Circle, Ellipse, PiecewiseBoundary, Polygon, SmoothBoundary
 from .added.boundary_integral import BoundaryIntegralError, ConvergenceError, _count, _tolerance
-from .added.nystrom import Nodes, discretize, operators
-from .added.polygon import PolygonOutline, discretize_polygon, polygon_outline
+from .added.boundary_integral import _prepare as prepare_curve
+from .added.nystrom import Nodes, operators
+from .added.polygon import PolygonOutline, polygon_outline
 
 __all__ = ["ExteriorMap", "exterior_map", "conformal_center", "capacity", "ellipse_exterior_map"]
 
@@ -139,45 +140,19 @@ def ellipse_exterior_map(semi_axes, center=(0.0, 0.0), orientation: float = 0.0)
     return ExteriorMap(0.5 * (a + b), complex(*center), np.array([turn * 0.5 * (a - b)]))
 
 
-@dataclass(frozen=True)
-class _Prepared:
-    nodes: object  # total -> unit-size Nodes
-    minimum: int
-    origin: complex
-    scale: float
-    rtol: float  # the default target
-
-
-def _prepare(shape, grading: int) -> _Prepared:
+def _prepare(shape, grading: int):
+    """The unit-size curve of the boundary-integral solver (its ``nodes``, ``start``, ``origin``, ``scale``)
+    and this solve's default ``rtol``."""
     if isinstance(shape, Polygon):
         shape = polygon_outline(shape.vertices)
-    if isinstance(shape, PolygonOutline):
-        vertices = shape.vertices
-        lengths = np.abs(shape.edges)
-        origin = complex(np.sum(0.5 * (vertices + np.roll(vertices, -1)) * lengths) / np.sum(lengths))
-        scale = float(np.max(np.abs(vertices - origin)))
-        unit = shape.scaled(origin, scale)
-        kinked = shape.corners.size < vertices.size  # near-flat vertices: second order
-        return _Prepared(lambda n: discretize_polygon(unit, n, grading), shape.minimum_nodes(), origin, scale,
-                         1e-6 if kinked else 1e-8)
     boundary = shape.boundary() if isinstance(shape, PLANAR_SHAPES) else shape
-    if not isinstance(boundary, SmoothBoundary | PiecewiseBoundary):
+    if not isinstance(boundary, SmoothBoundary | PiecewiseBoundary | PolygonOutline):
         names = ", ".join(s.__name__ for s in PLANAR_SHAPES)
         raise HydrosleighError(f"shape must be a planar shape of hydrosleigh.shapes ({names}) or a boundary, "
                                f"got {type(shape).__name__}")
-    minimum = 16 if isinstance(boundary, SmoothBoundary) else max(16, 4 * len(boundary.segments))
-    minimum += minimum % 2
-    sample = discretize(boundary, max(256, minimum), grading)
-    speed = np.abs(sample.dz)
-    origin = complex(np.sum(sample.z * speed) / np.sum(speed))
-    scale = float(np.max(np.abs(sample.z - origin)))
-
-    def unit_nodes(total):
-        n = discretize(boundary, total, grading)
-        return Nodes((n.z - origin) / scale, n.dz / scale, n.d2z / scale, n.parameter, n.total, n.active)
-
+    curve = prepare_curve(boundary, grading)
     analytic = isinstance(boundary, SmoothBoundary) and boundary.smoothness == "analytic"
-    return _Prepared(unit_nodes, minimum, origin, scale, 1e-12 if analytic else 1e-8)
+    return curve, 1e-12 if analytic else (1e-6 if curve.cautious else 1e-8)
 
 
 def _solve(nodes: Nodes, terms: int) -> np.ndarray:
@@ -255,9 +230,9 @@ def exterior_map(shape, terms: int = 16, *, rtol: float | None = None, max_nodes
     if isinstance(shape, Ellipse):
         exact = ellipse_exterior_map(shape.semi_axes, shape.center, shape.orientation)
         return ExteriorMap(exact.C, exact.c0, np.concatenate([exact.coefficients, np.zeros(terms)])[:terms])
-    prepared = _prepare(shape, grading)
-    rtol = prepared.rtol if rtol is None else rtol
-    total = max(64, 2 * prepared.minimum)
+    prepared, default_rtol = _prepare(shape, grading)
+    rtol = default_rtol if rtol is None else rtol
+    total = prepared.start
     if total > max_nodes:
         raise BoundaryIntegralError(f"max_nodes={max_nodes} is too small: the shape's corners need at least "
                                     f"{total} nodes")
