@@ -12,7 +12,8 @@ them afterwards:
 * elsewhere nothing is changed; set ``OPENBLAS_NUM_THREADS=1`` (or ``OMP_NUM_THREADS``) before Python
   starts instead.
 
-The default limit is 1; the environment variable ``HYDROSLEIGH_BLAS_THREADS`` changes it (a positive
+The limit is process-wide while the block runs (BLAS calls of other threads meanwhile get it too). The
+default limit is 1; the environment variable ``HYDROSLEIGH_BLAS_THREADS`` changes it (a positive
 integer, or ``0`` to leave the libraries alone), and the solver's ``blas_threads`` argument overrides both.
 """
 
