@@ -4,8 +4,9 @@ Run: ``PYTHONPATH=src python benchmarks/bench_realisation.py``. The DESIGN.md te
 ``(omega0, v10) = (0.3, -1.0)``, ``t`` in [0, 10] (201 samples), ``rtol = 1e-10``, ``atol = 1e-12``.
 Measured: SciPy Radau and LSODA with the analytic Jacobian, and the first-order slow-manifold approximation
 (DOP853 on two slow momenta); baseline: explicit DOP853 on the full system, where it still runs (its step
-is bounded by stability, ``~ N_eff / chi``: at chi = 1e6 about 1e7 steps, not run). Accuracy: the largest
-velocity error against Radau at rtol = 1e-13 (for the slow manifold: its O(1/chi^2) model error).
+is bounded by stability, ``~ N_eff / chi``: at chi = 1e6 about 1e7 steps, not run; Radau is the baseline
+there). Accuracy: the largest velocity error against Radau at rtol = 1e-13 (for the slow manifold: its
+O(1/chi^2) model error).
 """
 
 from __future__ import annotations
@@ -35,11 +36,14 @@ def run() -> list[dict]:
             base_s, base = best_time(lambda s=sleigh: s.trajectory(0.3, -1.0, T, method="DOP853", rtol=RTOL,
                                                                    atol=ATOL), repeats=1, budget=60.0)
             baseline, note = "explicit DOP853 (no Jacobian)", f"DOP853 error {_error(base, reference):.0e}"
-        else:
-            base_s, baseline, note = float("nan"), "explicit DOP853: not run (~1e7 steps)", ""
+        timed = {}
         for method in ("Radau", "LSODA"):
-            seconds, traj = best_time(lambda s=sleigh, m=method: s.trajectory(0.3, -1.0, T, method=m, rtol=RTOL,
+            timed[method] = best_time(lambda s=sleigh, m=method: s.trajectory(0.3, -1.0, T, method=m, rtol=RTOL,
                                                                               atol=ATOL), repeats=2, budget=20.0)
+        if chi > EXPLICIT_LIMIT:
+            base_s, baseline = timed["Radau"][0], "Radau (explicit DOP853 not run: ~1e7 steps)"
+            note = ""
+        for method, (seconds, traj) in timed.items():
             rows.append(row(f"friction sleigh, chi = {chi:.0e}, t in [0, 10]", f"{method} + analytic Jacobian",
                             seconds, baseline, base_s, "runs at every chi",
                             f"|xi - ref| = {_error(traj, reference):.0e}", note))

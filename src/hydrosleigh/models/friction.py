@@ -1,5 +1,5 @@
 """The blade realised by anisotropic friction: the planar body with no constraint and a viscous force
-``-chi v2`` across the blade at P (Eldering [3]; the paper [1] mentions this route in its introduction).
+``-chi v2`` across the blade at P (Eldering [2]; the paper [1] mentions this route in its introduction).
 
 The body has the full total tensor (including ``N``, which the ideal sleigh never sees) and the
 Kirchhoff equations with :class:`~hydrosleigh.forces.LinearDamping` ``diag(0, 0, chi)``; as
@@ -11,7 +11,7 @@ References
 ----------
 .. [1] Yu. N. Fedorov and L. C. Garcia-Naranjo, "The hydrodynamic Chaplygin sleigh",
    J. Phys. A: Math. Theor. 43 (2010) 434013, arXiv:1004.4484.
-.. [3] J. Eldering, "Realizing nonholonomic dynamics as limit of friction forces",
+.. [2] J. Eldering, "Realizing nonholonomic dynamics as limit of friction forces",
    Regul. Chaotic Dyn. 21 (2016) 390-409, arXiv:1603.00369.
 """
 
