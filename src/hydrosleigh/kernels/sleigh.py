@@ -40,7 +40,7 @@ def reduced_determinant(J, L2, M):
 def line_energy(J, L1, L2, M, Z):
     """``E = J Z^2 + 2 L1 L2 Z + M L1^2 = (Z, -L1, 0) I (Z, -L1, 0)^T``, eq. (19) of [1]_; zero iff
     ``L1 = Z = 0``."""
-    return J * Z * Z + 2.0 * L1 * L2 * Z + M * L1 * L1
+    return J * (Z * Z) + 2.0 * L1 * L2 * Z + M * (L1 * L1)
 
 
 @jit
@@ -53,9 +53,10 @@ def solution_constants(J, L1, L2, M, Z):
     """
     D = reduced_determinant(J, L2, M)
     E = line_energy(J, L1, L2, M, Z)
-    D_E = D / where(E == 0.0, np.nan, E)
-    root_d_E = D_E / np.sqrt(D)
-    return D, E, -Z * D_E, L1 * D_E, (Z * L2 + M * L1) * root_d_E, (L1 * L2 + Z * J) * root_d_E
+    safe_E = where(E == 0.0, np.nan, E)
+    root_d = np.sqrt(D)
+    return (D, E, -D * Z / safe_E, D * L1 / safe_E, root_d * (Z * L2 + M * L1) / safe_E,
+            root_d * (L1 * L2 + Z * J) / safe_E)
 
 
 @jit
