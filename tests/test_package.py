@@ -65,3 +65,21 @@ def test_submodules_are_lazy_attributes():
 def test_import_does_not_load_the_integrators():
     """scipy.integrate is imported when an integration runs, not by `import hydrosleigh`."""
     assert _fresh("import sys, hydrosleigh; print('scipy.integrate' in sys.modules)") == "False"
+
+
+def _public_modules():
+    import importlib
+    import pkgutil
+
+    for info in pkgutil.walk_packages(hs.__path__, "hydrosleigh."):
+        if not any(part.startswith("_") for part in info.name.split(".")[1:]):
+            yield importlib.import_module(info.name)
+
+
+def test_every_public_module_defines_all():
+    """Every public module says what it exports, and exports only names it has."""
+    missing = [m.__name__ for m in _public_modules() if not isinstance(getattr(m, "__all__", None), list | tuple)]
+    assert not missing, f"modules without __all__: {missing}"
+    for module in [hs, *_public_modules()]:
+        absent = [name for name in module.__all__ if not hasattr(module, name)]
+        assert not absent, f"{module.__name__}.__all__ names {absent}"

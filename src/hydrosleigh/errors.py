@@ -6,6 +6,9 @@ wrong with it, so the command line can print it on one line and exit with code 2
 
 from __future__ import annotations
 
+__all__ = ["HydrosleighError", "InertiaError", "ConstraintError", "ShapeError", "ScenarioError",
+           "OptionalDependencyError"]
+
 
 class HydrosleighError(ValueError):
     """Base class of the errors caused by bad input."""

@@ -12,6 +12,8 @@ import numpy as np
 
 from .transport import transport_planar, transport_spatial
 
+__all__ = ["planar_rigid_inertia", "spatial_rigid_inertia"]
+
 
 def planar_rigid_inertia(mass: float, inertia: float, center_of_mass) -> np.ndarray:
     """The body tensor of eq. (7) of [1].

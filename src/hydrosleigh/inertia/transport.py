@@ -22,6 +22,8 @@ import numpy as np
 
 from ..lie.se3 import skew
 
+__all__ = ["planar_transport_matrix", "transport_planar", "spatial_transport_matrix", "transport_spatial"]
+
 
 def _rotation_2d(angle: float) -> np.ndarray:
     c, s = np.cos(angle), np.sin(angle)

@@ -4,3 +4,5 @@ The single-case API calls these functions on scalars, the batch API on arrays, a
 compiles the same source through :func:`hydrosleigh.kernels._jit.jit` (``numba.njit`` when numba is
 installed and requested, the identity otherwise). Nothing here validates user input, plots or reads files.
 """
+
+__all__ = []

@@ -27,6 +27,10 @@ import numpy as np
 from ._jit import jit, where
 from .sleigh import body_point, heading, heading_offset, point_c, unit_velocities
 
+__all__ = ["T_CUT", "GAUSS_ORDER", "MAX_PANEL_WIDTH", "PHASE_PER_PANEL", "GRID_RTOL", "clamp", "panel_width",
+           "along_heading", "c_integrand", "integrand", "uniform", "grid_layout", "grid_is_cheaper", "window_span",
+           "grid_states", "limit_centres"]
+
 T_CUT = 40.0  # sech(40) = 8.5e-18
 GAUSS_ORDER = 20
 MAX_PANEL_WIDTH = 1.5  # in T: half-width 0.75 against the poles of sech at +-i pi/2 (error ~4.4^-20)

@@ -23,6 +23,12 @@ import numpy as np
 from ._jit import jit, where
 from .special import cosh_minus_cos_over_sinh, exp_parts, gd_from, log2cosh_from, sech_from
 
+__all__ = ["ON_LINE_TOLERANCE", "PI", "reduced_determinant", "line_energy", "solution_constants", "kinetic_energy",
+           "amplitude", "explicit_constants", "unit_velocities", "heading", "heading_offset", "c_coordinate",
+           "point_c", "body_point", "limit_radius", "center_distance", "turning_angle", "stability_rate",
+           "limit_rotation", "has_invariant_measure", "uniform_motion", "asymptotic_fields", "tensor_scale",
+           "asymptotic_rows"]
+
 # Regime codes, in the order of hydrosleigh.sleigh.records.Regime.
 TRANSITION, EQUILIBRIUM, ALL_EQUILIBRIA, REST = 0, 1, 2, 3
 # sech(tau0) below this (|tau0| > 36) is rounding noise of data meant to lie on the line of equilibria

@@ -3,3 +3,5 @@
 Round 2 adds the planar sleigh with circulation, its friction and vakonomic realisations, the driven
 sleigh, and the sleigh among point vortices, each in a module of its own.
 """
+
+__all__ = []

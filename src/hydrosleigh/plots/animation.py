@@ -19,6 +19,8 @@ from ._draw import (
     update_body,
 )
 
+__all__ = ["WRITERS", "animation_figure", "animate"]
+
 WRITERS = {".gif": "pillow", ".mp4": "ffmpeg"}
 
 

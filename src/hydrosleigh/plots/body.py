@@ -7,6 +7,8 @@ import numpy as np
 from ._draw import BODY_COLOR, PATH_COLOR, blade_points, body_outline, figure_and_axes, to_space
 from ._files import save_if_asked
 
+__all__ = ["sleigh_diagram"]
+
 
 def _frame_arrows(ax, length: float):
     ax.update_datalim([(0.0, 0.0), (1.15 * length, 0.0), (0.0, 1.15 * length)])

@@ -11,6 +11,9 @@ from ._draw import FUTURE_COLOR, PAST_COLOR, new_figure
 from ._files import save_if_asked
 from .path import path_figure
 
+__all__ = ["PHASE_SPAN", "FAR_SPAN", "VIEW_SPAN", "ClassicalCase", "FIG3_CASES", "classical_motion",
+           "limit_headings", "limit_lines", "classical_figure", "classical_sleighs"]
+
 PHASE_SPAN = 3.5  # the transition is sampled densely for T = A t + tau0 in [-PHASE_SPAN, PHASE_SPAN]
 FAR_SPAN = 36.0  # ... and the path continues to |T| = FAR_SPAN, where it is on its limit line to ~e^-36
 VIEW_SPAN = 5.0  # the view shows the path for |T| <= VIEW_SPAN

@@ -17,6 +17,9 @@ from .classical import FIG3_CASES, classical_figure
 from .path import path_figure
 from .phase import phase_portrait
 
+__all__ = ["FORMATS", "FIG2_SLEIGH", "FIG1B_SLEIGH", "FIG2_INITIAL", "FIG2_TURNS", "PaperFigure", "describe_ellipse",
+           "describe_inertia", "fig2_motion", "write_paper_figures"]
+
 FORMATS = ("png", "svg", "pdf")
 
 # Fig. 1 and 2: a balanced-looking elliptic sleigh with L1, Z > 0 (the assumption of Fig. 2a)

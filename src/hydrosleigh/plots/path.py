@@ -16,6 +16,8 @@ from ._draw import (
 )
 from ._files import save_figure, save_if_asked
 
+__all__ = ["TRANSITION_WINDOW", "outline_indices", "path_figure", "save_trajectory_png"]
+
 TRANSITION_WINDOW = 2.5  # default outlines are drawn where |A (t - time_shift)| <= TRANSITION_WINDOW
 
 

@@ -8,6 +8,8 @@ from ..sleigh.explicit import TRANSITION
 from ._draw import FUTURE_COLOR, PAST_COLOR, PATH_COLOR, figure_and_axes
 from ._files import save_if_asked
 
+__all__ = ["ENERGY_COLOR", "PHASE_SPAN", "default_initial_states", "portrait_states", "arc", "phase_portrait"]
+
 ENERGY_COLOR = "0.75"
 PHASE_SPAN = 9.0  # each arc is drawn for T = A t + tau0 in [-PHASE_SPAN, PHASE_SPAN]
 

@@ -5,6 +5,8 @@ from __future__ import annotations
 from ._draw import PAST_COLOR, PATH_COLOR, new_figure
 from ._files import save_if_asked
 
+__all__ = ["PANELS", "timeseries_figure"]
+
 PANELS = (
     ("omega", r"$\omega$"),
     ("v1", r"$v_1$"),

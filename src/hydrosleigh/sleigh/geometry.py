@@ -19,6 +19,8 @@ from ..inertia.rigid import planar_rigid_inertia
 from ..shapes import PLANAR_SHAPES, Circle, Ellipse, Superellipse
 from .planar_inertia import PlanarInertia
 
+__all__ = ["RigidSleigh", "EllipticSleigh"]
+
 
 @dataclass(frozen=True)
 class RigidSleigh:

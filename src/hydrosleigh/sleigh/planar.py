@@ -22,6 +22,8 @@ from .explicit import TRANSITION, ExplicitSolution, explicit_solution
 from .planar_inertia import PlanarInertia
 from .trajectory import exact_state, limit_centres
 
+__all__ = ["PlanarSleigh"]
+
 
 @dataclass(frozen=True)
 class PlanarSleigh:

@@ -18,6 +18,8 @@ from .._validate import finite_float, symmetric_positive_definite
 from ..errors import InertiaError
 from ..kernels import sleigh as ks
 
+__all__ = ["Normalised", "PlanarInertia"]
+
 _FIELDS = ("J", "L1", "L2", "M", "N", "Z")
 Normalised = NamedTuple("Normalised", [("scale", float)] + [(name, float) for name in _FIELDS])
 Normalised.__doc__ = "The tensor divided by ``scale`` (:func:`~hydrosleigh.kernels.sleigh.tensor_scale`)."

@@ -19,6 +19,8 @@ import numpy as np
 
 from ..kernels import positions as kp
 
+__all__ = ["ANTIDERIVATIVE_T", "Integrand", "running_integral_general", "grid_plan", "running_integral_grid"]
+
 NODES, WEIGHTS = np.polynomial.legendre.leggauss(kp.GAUSS_ORDER)
 
 

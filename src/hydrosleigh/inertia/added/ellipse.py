@@ -28,6 +28,8 @@ import numpy as np
 
 from ..transport import transport_planar
 
+__all__ = ["ellipse_added_inertia_principal", "ellipse_added_inertia"]
+
 
 def ellipse_added_inertia_principal(semi_axes, density: float = 1.0) -> np.ndarray:
     """The added inertia about the centre in the principal axes (major axis first)."""
