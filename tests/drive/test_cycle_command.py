@@ -95,6 +95,9 @@ def test_cycle_refuses_a_non_periodic_input_or_no_drive(tmp_path, capsys):
     no_period = SCENARIO.replace("frequency = 2.0\n", "")
     assert main(["cycle", _write(tmp_path, no_period), "--out", str(tmp_path / "out")]) == 2
     assert "drive.period" in capsys.readouterr().err
+    wrong = SCENARIO.replace("frequency = 2.0", "frequency = 3.0")  # the law is sin(2 t): period pi, not 2 pi / 3
+    assert main(["cycle", _write(tmp_path, wrong), "--out", str(tmp_path / "out")]) == 2
+    assert "drive.period" in capsys.readouterr().err
     no_drive = SCENARIO.split("[drive]")[0]
     assert main(["cycle", _write(tmp_path, no_drive), "--out", str(tmp_path / "out")]) == 2
     assert "drive" in capsys.readouterr().err

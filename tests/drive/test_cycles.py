@@ -129,6 +129,8 @@ def test_no_cycle_or_no_period_is_a_clear_error():
     with pytest.raises(HydrosleighError, match="cycle"):
         find_limit_cycle(DrivenSleigh(CLASSICAL, rotor_inertia=JR, torque=TimeLaw.sine(1.0, 2.0), damping=[0.2, 0.0]),
                          guess=(0.5, 0.5), max_iter=3)
+    with pytest.raises(HydrosleighError, match="does not repeat"):
+        find_limit_cycle(_classical(), period=2.0)
     with pytest.raises(HydrosleighError, match="amplitude"):
         continue_cycles(_classical(), "amplitude", [-1.0])
 

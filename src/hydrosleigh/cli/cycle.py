@@ -8,7 +8,14 @@ from pathlib import Path
 from ..errors import HydrosleighError, ScenarioError
 from ..io.atomic import atomic_write_files, check_output_directory
 from ..io.tables import trajectory_csv
-from ..models.cycles import continue_cycles, find_limit_cycle, harmonic_balance, scaled_input
+from ..models.cycles import (
+    PERIOD_TOLERANCE,
+    continue_cycles,
+    find_limit_cycle,
+    harmonic_balance,
+    periodicity_defect,
+    scaled_input,
+)
 from ._common import SLEIGH_KINDS, dumps, fmt, load
 
 __all__ = ["register", "run", "run_driven"]
@@ -45,6 +52,11 @@ def _driven(scenario):
     if drive.period is None:
         raise ScenarioError("the input is not periodic (cycle takes a periodic input): state drive.period or "
                             "drive.frequency",
+                            source=scenario.source, field="drive.period")
+    defect = periodicity_defect(drive.sleigh, drive.period)
+    if defect > PERIOD_TOLERANCE:
+        raise ScenarioError(f"the input does not repeat after the stated period {drive.period:g} (|u(t + T) - u(t)| "
+                            f"up to {defect:.3g} of its size): check drive.period or drive.frequency",
                             source=scenario.source, field="drive.period")
     return drive.sleigh
 

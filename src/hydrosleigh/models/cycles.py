@@ -25,7 +25,7 @@ from .driven import DrivenSleigh
 from .harmonic import harmonic_balance
 
 __all__ = ["LimitCycle", "CycleBranch", "period_map", "find_limit_cycle", "continue_cycles",
-           "scaled_input", "harmonic_balance", "cycle_measures"]
+           "scaled_input", "harmonic_balance", "cycle_measures", "periodicity_defect"]
 
 _STRAIGHT = 1e-9  # |rotation per period| below this: the path is a straight line
 
@@ -106,11 +106,27 @@ def period_map(sleigh: DrivenSleigh, state, period: float, t0: float = 0.0, *, r
     return sol.y[:2, -1], sol.y[2:, -1].reshape(2, 2)
 
 
+PERIOD_TOLERANCE = 1e-9
+
+
+def periodicity_defect(sleigh: DrivenSleigh, period: float, samples: int = 17) -> float:
+    """``max |u(t + T) - u(t)|`` over ``samples`` times of one period, relative to ``max(1, max |u|)``: a
+    check of the stated period (the input is never searched for a period)."""
+    t = np.linspace(0.0, period, samples)
+    now, later = sleigh.input(t), sleigh.input(t + period)
+    return float(np.max(np.abs(later - now)) / max(1.0, float(np.max(np.abs(now)))))
+
+
 def _input_period(sleigh: DrivenSleigh, period) -> float:
     period = sleigh.period if period is None else period
     if period is None:
         raise HydrosleighError("period: the input is not periodic (state its period or its frequency)")
-    return finite_float(period, "period", positive=True)
+    period = finite_float(period, "period", positive=True)
+    defect = periodicity_defect(sleigh, period)
+    if defect > PERIOD_TOLERANCE:
+        raise HydrosleighError(f"period: the input does not repeat after the stated period {period:g} "
+                               f"(|u(t + T) - u(t)| up to {defect:.3g} of its size)")
+    return period
 
 
 def _settle(sleigh, state, period, t0, periods):
