@@ -28,9 +28,13 @@ KINDS = {
     "driven": ("[inertia]\nJ = 0.65\nL1 = 0.5\nL2 = 0.0\nM = 1.0\nN = 1.0\nZ = 0.0\n[drive]\nrotor_inertia = 0.1\n"
                'torque = "sin(2*t)"\nfrequency = 2.0\nlosses = [0.2, 0.5]\n' + SLEIGH_INITIAL + TIME,
                '"drive.amplitude" = { values = [1.0, 1.5] }'),
+    "vortices": ('[body]\nmass = 2.0\ninertia = 0.8\ncenter_of_mass = [0.9, 0.0]\n'
+                 '[shape]\nkind = "circle"\nradius = 1.0\ncenter = [0.9, 0.0]\n[initial]\nomega = 0.0\nv1 = 1.0\n'
+                 + TIME.replace("-5.0", "0.0") + '[[vortex]]\nposition = [7.0, 2.6]\nstrength = 2.5\n',
+                 '"body.mass" = { values = [2.0, 3.0] }'),
 }
 SLEIGH = ("geometry", "inertia")
-FREE = {kind: 0 if kind in SLEIGH else 2 for kind in KINDS}  # the free sleigh: a [drive] is refused
+FREE = {kind: 0 if kind in SLEIGH else 2 for kind in KINDS}  # the free sleigh: [drive], [[vortex]] refused
 
 
 def _arguments(command: str, scenario, tmp_path, parameters: str) -> list[str]:
@@ -65,7 +69,7 @@ def _arguments(command: str, scenario, tmp_path, parameters: str) -> list[str]:
 EXPECTED = {
     "simulate": dict.fromkeys(KINDS, 0),
     "asymptotics": FREE,
-    "animate": FREE,
+    "animate": {**FREE, "vortices": 0},
     "report": FREE,
     "sweep": {kind: 0 if kind in (*SLEIGH, "driven") else 2 for kind in KINDS},
     "cycle": {kind: 0 if kind == "driven" else 2 for kind in KINDS},

@@ -30,7 +30,11 @@ def run(args) -> int:
         if not getattr(args, name) > 0:
             raise HydrosleighError(f"--{name} must be positive, got {getattr(args, name)}")
     output = check_output_file(args.output, "-o")
-    scenario = load(args.scenario, "animate", SLEIGH_KINDS)
+    scenario = load(args.scenario, "animate", SLEIGH_KINDS, vortices=True)
+    if scenario.vortices is not None:
+        from .vortices import run_animate
+
+        return run_animate(scenario, args, output)
     trajectory = scenario.trajectory()
     animate(trajectory, scenario.asymptotics(), scenario.geometry, output, frames=args.frames, fps=args.fps,
             dpi=args.dpi)

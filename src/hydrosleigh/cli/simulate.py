@@ -90,9 +90,13 @@ def circulation_lines(a) -> str:
 
 def run(args) -> int:
     out = check_output_directory(args.out, "--out")
-    scenario = load(args.scenario, "simulate", SCENARIO_KINDS, driven=True)
+    scenario = load(args.scenario, "simulate", SCENARIO_KINDS, driven=True, vortices=True)
     if scenario.kind == "system":
         return run_system(scenario, args, out)
+    if scenario.vortices is not None:
+        from .vortices import run_simulate
+
+        return run_simulate(scenario, args, out)
     if scenario.drive is not None:
         from .cycle import run_driven
 

@@ -20,6 +20,7 @@ from .drive_reader import read_drive
 from .scenarios import BUILTIN_SOURCE, Scenario, SystemScenario
 from .system_reader import SystemReader
 from .toml_files import parse_toml, read_toml_file
+from .vortex_reader import check_placement, read_vortices
 
 __all__ = ["load_scenario", "scenario_from_mapping"]
 
@@ -46,12 +47,21 @@ def scenario_from_mapping(data: dict, source: str = "<scenario>", base_dir=None)
     sleigh, geometry = reader.sleigh(data)
     initial = reader.initial(data.get("initial"))
     drive = read_drive(reader, data["drive"], sleigh.inertia) if "drive" in data else None
+    vortices = None
+    if "vortex" in data:
+        if drive is not None:
+            raise reader.error("vortex", "a driven sleigh among vortices is not modelled; remove [drive] or [[vortex]]")
+        vortices = read_vortices(reader, data, geometry)
+        check_placement(reader, *vortices, initial)
     times = reader.times(data.get("time"), sleigh, initial)
     blade = read_blade(reader, data.get("blade"))
+    if vortices is not None and blade.model != "ideal":
+        raise reader.error("blade.model", f"a {blade.model} blade among vortices is not modelled (the body among "
+                           "vortices has the ideal blade)")
     check_realisable(reader, blade, sleigh, drive)
     times = blade_times(reader, blade, times, "time" in data)
     if drive is not None and initial is not None and "time" not in data:
         times = np.linspace(0.0, 10.0 * (drive.period or 2.0 * np.pi), 1001)  # ten periods of the input
     return Scenario(source=source, sleigh=sleigh, geometry=geometry, initial=initial, times=times, data=data,
-                    drive=drive, blade=blade)
+                    drive=drive, blade=blade, vortices=vortices)
 

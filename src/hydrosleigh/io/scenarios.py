@@ -92,6 +92,7 @@ class Scenario(ScenarioKind):
     data: dict = field(repr=False)
     drive: object = None  # a hydrosleigh.io.drive_reader.Drive when the scenario has [drive]
     blade: Blade = IDEAL
+    vortices: tuple | None = None  # (BladedCylinderWithVortices, vortices) when it has [[vortex]]
 
     @property
     def kind(self) -> str:

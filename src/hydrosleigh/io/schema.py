@@ -185,6 +185,11 @@ SCENARIO_TABLES: tuple[Table, ...] = (
         Key("project", BOOLEAN, "project back onto the constraint after each step (default: the integrator's)",
             None),
     ), kinds=("system",)),
+    Table("vortex", "a point vortex in the fluid, one [[vortex]] table each (an array of tables); needs a circular "
+          "body ([shape] kind = \"circle\") whose centre is its centre of mass", (
+        Key("position", PAIR, "space coordinates of the vortex at t = 0"),
+        Key("strength", NUMBER, "its circulation, counterclockwise positive, non-zero"),
+    ), kinds=("geometry",)),
     Table("drive", "actuation of a planar sleigh: an internal rotor, its input law, losses and forces "
           "(the input is amplitude * law(frequency_scale * t))", (
               Key("rotor_inertia", NUMBER, "axial inertia J_r of the rotor (the [inertia] or geometry holds the "

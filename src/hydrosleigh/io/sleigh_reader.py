@@ -39,6 +39,8 @@ class SleighReader(ValueReader):
         for name, value in data.items():
             if name not in _TABLES:
                 raise self.error(name, f"unknown table or key (expected one of {', '.join(_TABLES)})")
+            if name == "vortex":
+                continue  # an array of tables, read by hydrosleigh.io.vortex_reader
             if not isinstance(value, dict):
                 raise self.error(name, "must be a table, e.g. [" + name + "]")
             allowed = _TABLES[name]

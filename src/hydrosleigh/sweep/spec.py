@@ -116,6 +116,9 @@ def _check_first_case(sweep: Sweep) -> Scenario:
     except HydrosleighError as exc:
         raise ScenarioError(str(exc), source=sweep.source, field="sweep.parameters") from exc
     scenario.require("sweep", SLEIGH_KINDS)
+    if scenario.vortices is not None:
+        raise ScenarioError("sweep takes a sleigh without [[vortex]] (its measures are the free sleigh's); a scenario "
+                            "with point vortices runs with simulate or animate", source=sweep.source, field="vortex")
     return scenario
 
 
