@@ -36,7 +36,10 @@ def test_defaults_are_what_the_reader_uses():
 def test_a_key_outside_the_schema_is_refused(table):
     data = {"system": {"algebra": "se2"}} if "system" in table.kinds and "inertia" not in table.kinds else {}
     data = {**SLEIGH, **data} if not data else data
-    data[table.name] = {**data.get(table.name, {}), "not_a_key": 1}
+    if table.array:  # [[name]]: a list of tables
+        data[table.name] = [{"not_a_key": 1}]
+    else:
+        data[table.name] = {**data.get(table.name, {}), "not_a_key": 1}
     with pytest.raises(ScenarioError, match="not_a_key"):
         scenario_from_mapping(data)
 

@@ -92,6 +92,7 @@ class Table:
     keys: tuple[Key, ...]
     kinds: tuple[str, ...] = SCENARIO_KINDS
     open_keys: bool = False  # the keys depend on another key (the shape's kind): see SHAPE_KINDS
+    array: bool = False  # an array of tables, [[name]] (one per item)
 
     @property
     def names(self) -> tuple[str, ...]:
@@ -189,7 +190,7 @@ SCENARIO_TABLES: tuple[Table, ...] = (
           "body ([shape] kind = \"circle\") whose centre is its centre of mass", (
         Key("position", PAIR, "space coordinates of the vortex at t = 0"),
         Key("strength", NUMBER, "its circulation, counterclockwise positive, non-zero"),
-    ), kinds=("geometry",)),
+    ), kinds=("geometry",), array=True),
     Table("drive", "actuation of a planar sleigh: an internal rotor, its input law, losses and forces "
           "(the input is amplitude * law(frequency_scale * t))", (
               Key("rotor_inertia", NUMBER, "axial inertia J_r of the rotor (the [inertia] or geometry holds the "

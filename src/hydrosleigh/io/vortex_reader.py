@@ -20,6 +20,11 @@ def read_vortices(reader: ValueReader, data: dict, geometry):
     tables = data["vortex"]
     if not isinstance(tables, list) or not all(isinstance(t, dict) for t in tables) or not tables:
         raise reader.error("vortex", "must be an array of tables, one [[vortex]] per vortex")
+    allowed = schema.scenario_table("vortex").names
+    for index, table in enumerate(tables):
+        for key in table:
+            if key not in allowed:
+                raise reader.error(f"vortex[{index}].{key}", f"unknown key (allowed: {', '.join(allowed)})")
     shape = getattr(geometry, "shape", None)
     if not isinstance(shape, Circle):
         kind = "the total tensor [inertia]" if geometry is None else f"shape {type_name(shape)}"
@@ -27,13 +32,9 @@ def read_vortices(reader: ValueReader, data: dict, geometry):
     if tuple(geometry.center_of_mass) != tuple(shape.center):
         raise reader.error("body.center_of_mass", "with [[vortex]] the centre of mass must be the circle's centre "
                            f"{list(shape.center)} (the model's assumption), got {list(geometry.center_of_mass)}")
-    table_schema = schema.scenario_table("vortex")
     vortices = []
     for index, table in enumerate(tables):
         name = f"vortex[{index}]"
-        for key in table:
-            if key not in table_schema.names:
-                raise reader.error(f"{name}.{key}", f"unknown key (allowed: {', '.join(table_schema.names)})")
         position = reader.pair(table, name, "position")
         strength = reader.number(table, name, "strength")
         try:
