@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import ast
 import math
+import warnings
 from dataclasses import dataclass
 from dataclasses import field as dataclass_field
 
@@ -49,7 +50,10 @@ def _translate(node, field: str):
     if isinstance(node, ast.Constant):
         if isinstance(node.value, bool) or not isinstance(node.value, int | float):
             _fail(field, f"only real numbers are allowed, not {node.value!r}")
-        value = float(node.value)
+        try:
+            value = float(node.value)
+        except OverflowError:
+            _fail(field, f"the number {str(node.value)[:20]}... is too large")
         if not math.isfinite(value):
             _fail(field, f"the number {node.value!r} is not finite")
         return ("num", value)
@@ -208,7 +212,9 @@ def parse_expression(text, field: str = "expression") -> Expression:
     if len(text) > MAX_LENGTH:
         _fail(field, f"the expression is longer than {MAX_LENGTH} characters")
     try:
-        parsed = ast.parse(text.strip(), mode="eval")
+        with warnings.catch_warnings():  # "2t" warns before it fails: one clear error, no warning lines
+            warnings.simplefilter("ignore", SyntaxWarning)
+            parsed = ast.parse(text.strip(), mode="eval")
     except (SyntaxError, ValueError, RecursionError, MemoryError) as exc:
         message = getattr(exc, "msg", None) or type(exc).__name__
         _fail(field, f"{text!r} is not a valid expression ({message})")

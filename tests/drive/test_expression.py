@@ -1,6 +1,8 @@
 """The safe expression evaluator: values against NumPy, symbolic derivatives against finite differences and
 sympy, and hostile inputs refused with the field named."""
 
+import warnings
+
 import numpy as np
 import pytest
 import sympy as sp
@@ -65,13 +67,18 @@ HOSTILE = [
     ("True + t", "real numbers"),
     ("(" * 400 + "t" + ")" * 400, "expression"),
     ("t+" * 400 + "t", "longer than"),
+    ("1" * 400 + "*t", "too large"),  # an integer beyond float64 (found by trying)
+    ("1e999*t", "not finite"),
+    ("2t", "not a valid expression"),
 ]
 
 
 @pytest.mark.parametrize(("text", "words"), HOSTILE)
 def test_hostile_inputs_are_refused_naming_the_field(text, words):
-    with pytest.raises(ExpressionError, match="^drive.torque: ") as caught:
-        parse_expression(text, "drive.torque")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # and no warning escapes
+        with pytest.raises(ExpressionError, match="^drive.torque: ") as caught:
+            parse_expression(text, "drive.torque")
     assert words in str(caught.value)
 
 
@@ -92,3 +99,19 @@ def test_sine_expression_matches_the_sine_law(amplitude, frequency, t):
     for a, b in ((law(t), sine(t)), (law.derivative(t), sine.derivative(t)),
                  (law.second_derivative(t), sine.second_derivative(t))):
         assert a == pytest.approx(b, rel=1e-12, abs=1e-12)
+
+
+@settings(max_examples=400, deadline=None)
+@given(st.text(alphabet="t0123456789.e+-*/() sincoxplqrabh_,[]'", max_size=40))
+def test_any_text_parses_or_is_refused_as_an_expression_error(text):
+    try:
+        expression = parse_expression(text, "drive.torque")
+    except ExpressionError as exc:
+        assert str(exc).startswith("drive.torque: ")
+        return
+    try:
+        values = expression(T)
+        rate = expression.derivative()(T)
+    except ExpressionError:
+        return
+    assert np.all(np.isfinite(values)) and np.all(np.isfinite(rate))
