@@ -34,50 +34,20 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._types import PlanarTrajectory
-from .._validate import finite_float, finite_vector, time_grid
+from .._validate import finite_float, finite_vector
 from ..eps import EPSSystem
 from ..errors import HydrosleighError
 from ..forces import GyroscopicForce
 from ..kernels import circulation as kc
 from ..kernels import circulation_paths as kp
-from ..sleigh.asymptotics import Asymptotics, asymptotic_data
+from ..sleigh.asymptotics import Asymptotics
 from ..sleigh.planar import PlanarSleigh
 from ..sleigh.planar_inertia import PlanarInertia
 
-__all__ = ["CirculationSleigh", "CirculationAsymptotics", "circulatory_force", "chaplygin_lamb_body",
+__all__ = ["CirculationSleigh", "circulatory_force", "chaplygin_lamb_body",
            "conformal_center_value", "shape_conformal_center", "batch_asymptotics"]
 
 DEFAULT_PSI_SPAN = {kc.ASYMPTOTIC: 12.0, kc.CRITICAL: 30.0}  # default time grids, in the phase psi
-
-
-
-@dataclass(frozen=True)
-class CirculationAsymptotics(Asymptotics):
-    """:class:`~hydrosleigh.sleigh.asymptotics.Asymptotics` with the fields of the motion with
-    circulation (``None`` where undefined).
-
-    ``motion`` ("periodic", "asymptotic", "critical", "equilibrium", "rest", "all-equilibria");
-    ``critical_energy`` ``D (kappa c1)^2 / (2E)`` (``None`` when ``E = 0``: every motion periodic or an
-    equilibrium); ``period``, ``rotation_per_period``; ``drift_center`` (the point the periodic path
-    turns about) or ``drift_velocity`` (its mean velocity when the rotation per period is a multiple of
-    ``2 pi``); ``past_radius``, ``future_radius`` of the limit circles.
-    """
-
-    motion: str | None = None
-    critical_energy: float | None = None
-    period: float | None = None
-    rotation_per_period: float | None = None
-    drift_center: tuple | None = None
-    drift_velocity: tuple | None = None
-    past_radius: float | None = None
-    future_radius: float | None = None
-
-    def as_dict(self) -> dict:
-        data = super().as_dict()
-        for key in ("drift_center", "drift_velocity"):
-            if data[key] is not None:
-                data[key] = list(data[key])
-        return data
 
 
 def conformal_center_value(value, name: str = "conformal_center") -> tuple[float, float]:
@@ -244,6 +214,12 @@ class CirculationSleigh:
     def _plain(self) -> PlanarSleigh:
         return PlanarSleigh(self.inertia)
 
+    @functools.cached_property
+    def planar(self) -> PlanarSleigh:
+        """The same sleigh as a :class:`~hydrosleigh.PlanarSleigh` (whose trajectory and asymptotic data
+        with circulation this model returns)."""
+        return PlanarSleigh(self.inertia, self.circulation, self.density, self.conformal_center)
+
     def parameters(self, omega0, v10) -> kc.Parameters:
         """Regime and phase of the motion through ``(omega0, v10)``
         (:func:`hydrosleigh.kernels.circulation.parameters`)."""
@@ -257,41 +233,16 @@ class CirculationSleigh:
         return kc.MOTIONS[int(self.parameters(omega0, v10).motion)]
 
     def trajectory(self, omega0, v10, t, phi0=0.0, x0=0.0, y0=0.0, method="exact", **options) -> PlanarTrajectory:
-        """The motion sampled at ``t`` from the state at ``t = 0``.
+        """The motion sampled at ``t`` from the state at ``t = 0``: :meth:`PlanarSleigh.trajectory` of
+        :attr:`planar`.
 
         ``method="exact"``: closed-form ``omega, v1, phi`` and the quadrature of
         :mod:`hydrosleigh.kernels.circulation_paths` for ``x, y`` (periodic motion by the group property
-        of one period, so any ``|t|``); ``method="numeric"``: the EPS engine with the circulatory force
-        (``options`` go to :func:`hydrosleigh.simulate.integrate`). With ``kappa = 0`` this is
-        :meth:`PlanarSleigh.trajectory` itself; with ``kappa c1 = 0`` the motion is that of the sleigh
-        without circulation (only the blade's reaction differs).
+        of one period, so any ``|t|``); ``method="numeric"``: the EPS engine with the circulatory force.
+        With ``kappa = 0`` it is the sleigh without circulation bit for bit; with ``kappa c1 = 0`` its
+        motion too (only the blade's reaction differs).
         """
-        if self.kappa == 0.0:
-            return self._plain.trajectory(omega0, v10, t, phi0, x0, y0, method=method, **options)
-        t = time_grid(t)
-        omega0, v10 = finite_float(omega0, "omega0"), finite_float(v10, "v10")
-        phi0, x0, y0 = finite_float(phi0, "phi0"), finite_float(x0, "x0"), finite_float(y0, "y0")
-        if method == "numeric":
-            return self._engine.simulate([omega0, v10, 0.0], t, orientation0=phi0, position0=[x0, y0], **options)
-        if method != "exact":
-            raise HydrosleighError(f"method must be 'exact' or 'numeric', got {method!r}")
-        if options:
-            raise HydrosleighError(f"unknown options for method='exact': {', '.join(sorted(options))}")
-        omega, v1, phi, x, y = self._exact_state(omega0, v10, t, phi0, x0, y0)
-        xi = np.stack([omega, v1, np.zeros_like(omega)], axis=1)
-        engine = self._engine
-        mu = engine.momentum(xi)
-        return PlanarTrajectory(
-            t=t, xi=xi, mu=mu, multipliers=engine.multipliers(mu, t), orientation=phi,
-            position=np.stack([x, y], axis=1), energy=np.full(t.shape, float(self.energy(omega0, v10))),
-            constraint_residual=np.zeros((t.size, 1)), method="exact",
-        )
-
-    def _exact_state(self, omega0, v10, t, phi0, x0, y0):
-        if self.chi == 0.0:
-            run = self._plain.trajectory(omega0, v10, t, phi0, x0, y0)
-            return run.omega, run.v1, run.phi, run.x, run.y
-        return kp.exact_state(*self._constants(), self.chi, omega0, v10, t, phi0, x0, y0)
+        return self.planar.trajectory(omega0, v10, t, phi0, x0, y0, method=method, **options)
 
     def default_times(self, omega0, v10, samples: int = 1001) -> np.ndarray:
         """A time grid showing the motion: three periods, the transition (``psi`` in [-12, 12]), the
@@ -310,17 +261,8 @@ class CirculationSleigh:
         return (np.linspace(-span, span, samples) - float(prm.psi0)) / float(prm.rate)
 
     # -- asymptotic data ------------------------------------------------------------------------------
-    def asymptotics(self, omega0=None, v10=None, phi0=0.0, x0=0.0, y0=0.0) -> CirculationAsymptotics:
-        """The asymptotic data of :meth:`PlanarSleigh.asymptotics` with the circulation fields of
-        :class:`CirculationAsymptotics`; with ``kappa c1 = 0`` the zero-circulation data unchanged."""
-        if (omega0 is None) != (v10 is None):
-            raise HydrosleighError("asymptotics: give both omega0 and v10, or neither")
-        initial = None
-        if omega0 is not None:
-            initial = (finite_float(omega0, "omega0"), finite_float(v10, "v10"), finite_float(phi0, "phi0"),
-                       finite_float(x0, "x0"), finite_float(y0, "y0"))
-        if self.chi == 0.0:
-            base = self._plain.asymptotics(omega0, v10, phi0, x0, y0).__dict__
-        else:
-            base = asymptotic_data(self.inertia)
-        return CirculationAsymptotics(**kp.asymptotic_fields(base, *self._constants(), self.chi, initial))
+    def asymptotics(self, omega0=None, v10=None, phi0=0.0, x0=0.0, y0=0.0) -> Asymptotics:
+        """:meth:`PlanarSleigh.asymptotics` of :attr:`planar`: the zero-circulation fields and those of the
+        motion with circulation (``motion``, ``critical_energy``, ``period``, ``rotation_per_period``,
+        ``drift_center``, ``drift_velocity``, ``past_radius``, ``future_radius``)."""
+        return self.planar.asymptotics(omega0, v10, phi0, x0, y0)

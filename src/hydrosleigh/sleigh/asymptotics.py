@@ -111,6 +111,12 @@ class Asymptotics:
     lines). ``stability_rate`` is ``E/D``: on the line of equilibria ``(omega, v1) = s (-Z, L1)`` the
     nonzero eigenvalue of the linearisation is ``-s E / D``. ``turning_angle`` is signed
     (``sigma c1 pi``) when initial data are given, otherwise its magnitude ``|c1| pi``.
+
+    With circulation (``PlanarSleigh(..., circulation=...)``): ``motion`` ("periodic", "asymptotic",
+    "critical", "equilibrium", "rest", "all-equilibria"), ``critical_energy`` ``D (kappa c1)^2/(2E)``,
+    ``period``, ``rotation_per_period``, ``drift_center`` (the point a periodic path turns about) or
+    ``drift_velocity`` (its mean velocity when the rotation per period is a multiple of ``2 pi``),
+    ``past_radius`` and ``future_radius`` (:func:`hydrosleigh.kernels.circulation_paths.asymptotic_fields`).
     """
 
     J: float
@@ -140,10 +146,19 @@ class Asymptotics:
     time_shift: float | None = None
     regime: str | None = None
     limit_centers: tuple | None = None
+    # with circulation (issue 11; hydrosleigh.kernels.circulation_paths.asymptotic_fields)
+    motion: str | None = None
+    critical_energy: float | None = None
+    period: float | None = None
+    rotation_per_period: float | None = None
+    drift_center: tuple | None = None
+    drift_velocity: tuple | None = None
+    past_radius: float | None = None
+    future_radius: float | None = None
 
     def as_dict(self) -> dict:
         data = asdict(self)
-        for key in ("center_point", "limit_centers"):
+        for key in ("center_point", "limit_centers", "drift_center", "drift_velocity"):
             if data[key] is not None:
                 data[key] = np.asarray(data[key]).tolist()
         return data

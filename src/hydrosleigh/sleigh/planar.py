@@ -15,8 +15,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._types import PlanarTrajectory
-from .._validate import finite_float, time_grid
+from .._validate import finite_float, finite_vector, time_grid
 from ..errors import HydrosleighError
+from ..kernels import circulation, circulation_paths
 from .asymptotics import Asymptotics, asymptotic_data, has_invariant_measure
 from .explicit import TRANSITION, ExplicitSolution, explicit_solution
 from .planar_inertia import PlanarInertia
@@ -29,14 +30,33 @@ __all__ = ["PlanarSleigh"]
 class PlanarSleigh:
     """The reduced sleigh of section 3 of [1]_ for a total tensor ``inertia``.
 
-    ``inertia`` is a :class:`PlanarInertia` or a symmetric positive-definite 3x3 matrix.
+    ``inertia`` is a :class:`PlanarInertia` or a symmetric positive-definite 3x3 matrix. A ``circulation``
+    ``Gamma`` in a fluid of ``density`` ``rho`` adds the Kutta--Joukowski force at the profile's
+    ``conformal_center`` (blade axes, relative to P): the motion of
+    :mod:`hydrosleigh.kernels.circulation` (issue 11); ``circulation = 0`` is the paper's sleigh.
     """
 
     inertia: PlanarInertia
+    circulation: float = 0.0
+    density: float = 1.0
+    conformal_center: tuple = (0.0, 0.0)
 
     def __post_init__(self):
         if not isinstance(self.inertia, PlanarInertia):
             object.__setattr__(self, "inertia", PlanarInertia.from_matrix(self.inertia))
+        object.__setattr__(self, "circulation", finite_float(self.circulation, "circulation"))
+        object.__setattr__(self, "density", finite_float(self.density, "density", nonnegative=True))
+        centre = finite_vector(self.conformal_center, "conformal_center", 2)
+        object.__setattr__(self, "conformal_center", (float(centre[0]), float(centre[1])))
+
+    @property
+    def kappa(self) -> float:
+        """``kappa = rho Gamma``; ``kappa c1`` shifts the line of equilibria."""
+        return self.density * self.circulation
+
+    def _circulation_constants(self):
+        I = self.inertia
+        return I.J, I.L1, I.L2, I.M, I.Z, self.kappa * self.conformal_center[0]
 
     # -- reduced equations ---------------------------------------------------------------------------
     def reduced_rhs(self, omega, v1):
@@ -113,7 +133,12 @@ class PlanarSleigh:
         integrates."""
         from ..eps import EPSSystem
 
-        return EPSSystem.planar_sleigh(self.inertia.matrix)
+        system = EPSSystem.planar_sleigh(self.inertia.matrix)
+        if self.kappa == 0.0:
+            return system
+        from ..forces import GyroscopicForce
+
+        return system.with_forces(GyroscopicForce(circulation.gyroscopic_matrix(self.kappa, *self.conformal_center)))
 
     def trajectory(self, omega0, v10, t, phi0=0.0, x0=0.0, y0=0.0, method="exact", **options) -> PlanarTrajectory:
         """The motion sampled at ``t`` from the state at ``t = 0``.
@@ -133,14 +158,21 @@ class PlanarSleigh:
             raise HydrosleighError(f"method must be 'exact' or 'numeric', got {method!r}")
         if options:
             raise HydrosleighError(f"unknown options for method='exact': {', '.join(sorted(options))}")
-        sol = self.solution(omega0, v10, phi0)
-        omega, v1, phi, x, y = exact_state(sol, t, x0, y0)
+        constants = self._circulation_constants()
+        if constants[-1] != 0.0:  # kappa c1 != 0: the motion with circulation
+            omega0, v10, phi0 = finite_float(omega0, "omega0"), finite_float(v10, "v10"), finite_float(phi0, "phi0")
+            omega, v1, phi, x, y = circulation_paths.exact_state(*constants, omega0, v10, t, phi0, x0, y0)
+            energy = float(self.energy(omega0, v10))
+        else:
+            sol = self.solution(omega0, v10, phi0)
+            omega, v1, phi, x, y = exact_state(sol, t, x0, y0)
+            energy = sol.energy
         xi = np.stack([omega, v1, np.zeros_like(omega)], axis=1)
         system = self.eps_system
         mu = system.momentum(xi)
         return PlanarTrajectory(
-            t=t, xi=xi, mu=mu, multipliers=system.multipliers(mu), orientation=phi,
-            position=np.stack([x, y], axis=1), energy=np.full(t.shape, sol.energy),
+            t=t, xi=xi, mu=mu, multipliers=system.multipliers(mu, t), orientation=phi,
+            position=np.stack([x, y], axis=1), energy=np.full(t.shape, energy),
             constraint_residual=np.zeros((t.size, 1)), method="exact",
         )
 
@@ -151,8 +183,13 @@ class PlanarSleigh:
         data = asymptotic_data(self.inertia)
         if (omega0 is None) != (v10 is None):
             raise HydrosleighError("asymptotics: give both omega0 and v10, or neither")
+        constants = self._circulation_constants()
         if omega0 is None:
-            return Asymptotics(**data)
+            return Asymptotics(**circulation_paths.asymptotic_fields(data, *constants))
+        initial = tuple(finite_float(v, n) for v, n in zip((omega0, v10, phi0, x0, y0),
+                                                          ("omega0", "v10", "phi0", "x0", "y0"), strict=True))
+        if constants[-1] != 0.0:
+            return Asymptotics(**circulation_paths.asymptotic_fields(data, *constants, initial))
         sol = self.solution(omega0, v10, phi0)
         data.update(energy=sol.energy, A=sol.A, sigma=sol.sigma, regime=sol.regime, time_shift=sol.time_shift)
         if sol.regime == TRANSITION:
@@ -160,7 +197,7 @@ class PlanarSleigh:
                 data["turning_angle"] = sol.sigma * sol.c1 * np.pi
             if self.inertia.Z != 0.0:
                 data["limit_centers"] = self._limit_centers(sol, x0, y0)
-        return Asymptotics(**data)
+        return Asymptotics(**circulation_paths.asymptotic_fields(data, *constants, initial))
 
     def _limit_centers(self, sol: ExplicitSolution, x0: float, y0: float):
         """Positions of C for ``t -> -inf`` and ``t -> +inf`` (the centres of the limit circles)."""
