@@ -55,8 +55,7 @@ def describe(scenario, trajectory, asymptotics) -> str:
         f"  energy {fmt(trajectory.energy[0])}, drift {trajectory.energy_drift:.2e}, "
         f"constraint residual {trajectory.max_constraint_residual:.2e}",
     ]
-    motion = getattr(a, "motion", None)
-    if motion in ("periodic", "asymptotic", "critical"):
+    if getattr(scenario.sleigh, "chi", 0.0) != 0.0 and a.motion in ("periodic", "asymptotic", "critical"):
         lines.append(circulation_lines(a))
     elif a.radius is not None and a.regime == "transition":
         past, future = a.limit_centers
