@@ -110,7 +110,7 @@ def test_an_unconverged_solve_raises_instead_of_warning():
 ])
 def test_bad_solver_arguments_name_the_argument(options, message):
     with pytest.raises(HydrosleighError, match=message):
-        added_inertia(Polygon(regular_polygon(40)), method="boundary-integral", **options)
+        added_inertia(Polygon(regular_polygon(200)), method="boundary-integral", **options)
 
 
 @pytest.mark.parametrize("tensor", [np.diag([1.0, -0.1, 1.0]), np.diag([1.0, np.nan, 1.0]), np.zeros((3, 3))])

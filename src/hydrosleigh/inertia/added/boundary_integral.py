@@ -216,11 +216,21 @@ def _refine(curve: _Curve, nodes: int | None, rtol: float, max_nodes: int, threa
     total = curve.start
     history = [solve(total // 2), solve(total)]
     while (_estimate(history, curve.cautious, _away(total, curve))[1] > rtol or (
-            curve.cautious and len(history) < 3)) and (
-            2 * total <= max_nodes):
-        total *= 2
+            curve.cautious and len(history) < 3)) and (step := _next(total, max_nodes, curve.cautious)):
+        total = step
         history.append(solve(total))
     return history, total
+
+
+def _next(total: int, max_nodes: int, cautious: bool) -> int:
+    """The next node count: double, or (graded and smooth curves only, whose estimate is the change of
+    any large enough refinement: with the graded corners' order 8 or more, a factor 1.4 leaves at most
+    7% of the coarser solve's error out) ``max_nodes`` itself when doubling would pass it; 0 when there is
+    none."""
+    if 2 * total <= max_nodes:
+        return 2 * total
+    last = max_nodes - max_nodes % 2
+    return last if not cautious and last >= 1.4 * total else 0
 
 
 def _away(total: int, curve: _Curve) -> bool:

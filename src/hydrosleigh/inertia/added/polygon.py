@@ -16,10 +16,14 @@ several nodes per vertex; instead
   double layer: the cell integral of the double-layer kernel is the angle the cell subtends,
   ``theta / 2`` from a point on it, which is what the smooth-curve diagonal ``-kappa |z'| h / 4 pi`` gives.
 
-A near-flat vertex carries a weak singularity (``r^(1 - theta/pi)`` in the potential), so the ungraded runs
-converge only algebraically; the refinement's error estimate measures it. Measured on regular ``n``-gons
-against their exact Schwarz-Christoffel added mass: ``8e-7`` (``n = 500``) and ``7e-8`` (``n = 2000``) at
-1024 nodes.
+A near-flat vertex carries a weak singularity (``r^(1 - theta/pi)`` in the potential), and the cells
+carry their vertices' turning exactly: the double layer is integrated exactly over each cell's straight
+pieces (the density constant on the cell) and the Neumann data are the cell means, so the runs converge at
+second order, and the solver extrapolates (Richardson). Measured on regular ``n``-gons against their exact
+Schwarz-Christoffel added mass, at the default ``rtol = 1e-6``: graded (``n <= 45``, 8 degrees or more)
+``1e-11`` to ``1e-9`` at 800 to 2048 nodes; ungraded ``1e-7`` to ``5e-7`` for ``n = 46 .. 200`` at 1024
+to 2048 nodes (some ``n`` in that range raise ConvergenceError instead, as their estimate does not reach
+``rtol`` by 2048 nodes), ``2e-7`` to ``7e-9`` for ``n = 300 .. 2000`` at 256 to 512 nodes.
 """
 
 from __future__ import annotations
@@ -34,7 +38,7 @@ __all__ = ["PolygonOutline", "polygon_outline", "discretize_polygon", "COLLINEAR
 
 _TWO_PI = 2.0 * np.pi
 COLLINEAR = 1e-12  # turning angles (radians) at most this are straight: the vertex is removed
-CORNER_ANGLE = np.deg2rad(20.0)  # default: turning angles at least this are graded as true corners
+CORNER_ANGLE = np.deg2rad(8.0)  # default: turning angles at least this are graded as true corners
 FEW_VERTICES = 16  # at most this many vertices (after merging): every vertex is a true corner
 MINIMUM_RUN_NODES = 4
 
