@@ -30,7 +30,6 @@ import numpy as np
 from ._validate import time_grid
 from .errors import HydrosleighError
 from .kernels import sleigh as ks
-from .kernels._jit import compiled
 from .kernels.positions import panel_width
 from .sleigh import validation as v
 from .sleigh.asymptotics import ASYMPTOTIC_NAMES, check_scale
@@ -299,9 +298,7 @@ def asymptotics(inertias, omega0=None, v10=None, phi0=0.0, x0=0.0, y0=0.0, *,
             row[block] = part
         return values[0, block], values[1, block]
 
-    tensors = v.tensors(f, engine, per_block, buffer[:6])
-    if engine == "numba":
-        compiled(ks.asymptotic_rows)(tensors.J, tensors.L1, tensors.L2, tensors.M, tensors.Z, values)
+    tensors = v.tensors(f, engine, per_block, buffer[:6], values if engine == "numba" else None)
     fields = dict(zip(ASYMPTOTIC_NAMES, values, strict=True))
     out = tensors.components()
     scale = tensors.scale

@@ -243,12 +243,18 @@ def tensor_scale(magnitude):
 
 
 @jit
+def store_asymptotic_fields(out, i, J, L1, L2, M, Z):
+    """:func:`asymptotic_fields` of one tensor into column ``i`` of ``out`` ``(14, n)`` (compiled loops)."""
+    D, E, alpha, beta, c1, c2, radius, centre, distance, turning, loops, rotation, rate, invariant = (
+        asymptotic_fields(J, L1, L2, M, Z))
+    out[0, i], out[1, i], out[2, i], out[3, i], out[4, i], out[5, i] = D, E, alpha, beta, c1, c2
+    out[6, i], out[7, i], out[8, i], out[9, i], out[10, i] = radius, centre, distance, turning, loops
+    out[11, i], out[12, i], out[13, i] = rotation, rate, 1.0 if invariant else 0.0
+
+
+@jit
 def asymptotic_rows(J, L1, L2, M, Z, out):
     """:func:`asymptotic_fields` of ``n`` tensors into the rows of ``out`` ``(14, n)``, one pass (the compiled
     engine's loop)."""
     for i in range(J.size):
-        D, E, alpha, beta, c1, c2, radius, centre, distance, turning, loops, rotation, rate, invariant = (
-            asymptotic_fields(J[i], L1[i], L2[i], M[i], Z[i]))
-        out[0, i], out[1, i], out[2, i], out[3, i], out[4, i], out[5, i] = D, E, alpha, beta, c1, c2
-        out[6, i], out[7, i], out[8, i], out[9, i], out[10, i] = radius, centre, distance, turning, loops
-        out[11, i], out[12, i], out[13, i] = rotation, rate, 1.0 if invariant else 0.0
+        store_asymptotic_fields(out, i, J[i], L1[i], L2[i], M[i], Z[i])

@@ -15,7 +15,7 @@ from .._validate import MAX_MAGNITUDE, TOO_LARGE
 from ..errors import HydrosleighError, InertiaError
 from ..kernels import sleigh as ks
 from ..kernels._jit import compiled, jit
-from ..kernels.sleigh import line_energy, reduced_determinant
+from ..kernels.sleigh import line_energy, reduced_determinant, store_asymptotic_fields
 
 __all__ = ["NormalisedTensors", "per_case", "tensors"]
 
@@ -23,7 +23,7 @@ SPD_RTOL = 1e-10  # as hydrosleigh._validate.symmetric_positive_definite
 BLOCK = 16384  # rows per block: temporaries stay in cache
 _LOWER, _UPPER = [3, 6, 7], [1, 2, 5]  # flat indices of the entries below and above the diagonal
 TINY = 2.2250738585072014e-308
-OK, NOT_FINITE, TOO_BIG, ASYMMETRIC, DOUBTFUL = 0, 1, 2, 3, 4  # statuses of tensor_rows
+OK, DOUBTFUL = 0, 1  # statuses of tensor_rows
 
 
 @jit
@@ -41,28 +41,43 @@ def sylvester_clear(J, M, N, D, E, rtol):
 
 
 @jit
+def _row_status(f, i, rtol, bound, J, L1, L2, M, N, Z):
+    """The checks of row ``i`` at unit scale, its symmetrised components stored at ``i``."""
+    largest = 0.0
+    finite = True
+    for k in range(9):
+        finite = finite and np.isfinite(f[i, k])
+        largest = max(largest, abs(f[i, k]))
+    asymmetry = max(abs(f[i, 1] - f[i, 3]), abs(f[i, 2] - f[i, 6]), abs(f[i, 5] - f[i, 7]))
+    if not finite or largest > bound or is_asymmetric(asymmetry, largest, rtol):
+        return DOUBTFUL
+    J[i], M[i], N[i] = f[i, 0], f[i, 4], f[i, 8]
+    L1[i], L2[i], Z[i] = 0.5 * (f[i, 2] + f[i, 6]), -0.5 * (f[i, 1] + f[i, 3]), 0.5 * (f[i, 5] + f[i, 7])
+    diagonal = max(J[i], M[i], N[i])
+    if not (diagonal >= 2.0**-64 and diagonal <= 2.0**64) or not sylvester_clear(
+            J[i], M[i], N[i], reduced_determinant(J[i], L2[i], M[i]), line_energy(J[i], L1[i], L2[i], M[i], Z[i]),
+            rtol):
+        return DOUBTFUL
+    return OK
+
+
+@jit
 def tensor_rows(f, rtol, bound, J, L1, L2, M, N, Z, status):
     """The compiled engine's one pass over the rows ``f`` ``(n, 9)``: the symmetrised components into
     ``J .. Z`` and a status per row, :data:`OK` only when the row passes every check at unit scale (else the
     NumPy checks run and name the row, or clear it by its eigenvalues)."""
     for i in range(f.shape[0]):
-        largest = 0.0
-        status[i] = OK
-        for k in range(9):
-            if not np.isfinite(f[i, k]):
-                status[i] = NOT_FINITE
-            largest = max(largest, abs(f[i, k]))
-        asymmetry = max(abs(f[i, 1] - f[i, 3]), abs(f[i, 2] - f[i, 6]), abs(f[i, 5] - f[i, 7]))
-        if status[i] != OK or largest > bound or is_asymmetric(asymmetry, largest, rtol):
-            status[i] = DOUBTFUL
-            continue
-        J[i], M[i], N[i] = f[i, 0], f[i, 4], f[i, 8]
-        L1[i], L2[i], Z[i] = 0.5 * (f[i, 2] + f[i, 6]), -0.5 * (f[i, 1] + f[i, 3]), 0.5 * (f[i, 5] + f[i, 7])
-        diagonal = max(J[i], M[i], N[i])
-        if not (diagonal >= 2.0**-64 and diagonal <= 2.0**64) or not sylvester_clear(
-                J[i], M[i], N[i], reduced_determinant(J[i], L2[i], M[i]),
-                line_energy(J[i], L1[i], L2[i], M[i], Z[i]), rtol):
-            status[i] = DOUBTFUL
+        status[i] = _row_status(f, i, rtol, bound, J, L1, L2, M, N, Z)
+
+
+@jit
+def tensor_field_rows(f, rtol, bound, J, L1, L2, M, N, Z, status, out):
+    """:func:`tensor_rows` and, for the rows that pass, the asymptotic fields into ``out`` ``(14, n)``
+    (:func:`~hydrosleigh.kernels.sleigh.store_asymptotic_fields`) in the same pass."""
+    for i in range(f.shape[0]):
+        status[i] = _row_status(f, i, rtol, bound, J, L1, L2, M, N, Z)
+        if status[i] == OK:
+            store_asymptotic_fields(out, i, J[i], L1[i], L2[i], M[i], Z[i])
 
 
 class NormalisedTensors:
@@ -158,13 +173,15 @@ def check_definite(f: np.ndarray, start: int, J, M, N, D, E) -> None:
                            f"(smallest eigenvalue {eig[k, 0] * np.abs(rows[k]).max():.6g})")
 
 
-def tensors(inertias, engine: str = "numpy", per_block=None, buffer=None) -> NormalisedTensors:
+def tensors(inertias, engine: str = "numpy", per_block=None, buffer=None, fields=None) -> NormalisedTensors:
     """Validate ``(n, 3, 3)`` tensors (or their :func:`flat_tensors` rows) and return them normalised.
 
     ``engine="numba"`` runs the checks in one compiled pass (:func:`tensor_rows`) and the NumPy checks only
     when a row needs them. ``per_block(block, t)``, if given, is called on each validated block of the
     NumPy pass while it is in cache and returns the normalised ``D, E`` of the block for the definiteness
-    check. ``buffer`` (``(6, n)``) receives ``J .. Z``.
+    check. ``buffer`` (``(6, n)``) receives ``J .. Z``; with ``engine="numba"``, ``fields`` (``(14, n)``)
+    receives the asymptotic fields of every row in the same compiled pass (:func:`tensor_field_rows`;
+    rows that need the NumPy checks get them there from ``per_block``).
 
     Raises
     ------
@@ -175,7 +192,11 @@ def tensors(inertias, engine: str = "numpy", per_block=None, buffer=None) -> Nor
     t = NormalisedTensors(f.shape[0], buffer)
     if engine == "numba":
         status = np.empty(f.shape[0], dtype=np.int8)
-        compiled(tensor_rows)(f, SPD_RTOL, MAX_MAGNITUDE, t.J, t.L1, t.L2, t.M, t.N, t.Z, status)
+        arrays = (f, SPD_RTOL, MAX_MAGNITUDE, t.J, t.L1, t.L2, t.M, t.N, t.Z, status)
+        if fields is None:
+            compiled(tensor_rows)(*arrays)
+        else:
+            compiled(tensor_field_rows)(*arrays, fields)
         if not status.any():
             t.scale.fill(1.0)
             return t
