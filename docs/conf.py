@@ -57,7 +57,18 @@ def _plain_citations(app, what, name, obj, options, lines):
             lines[:] = [line.replace(f"[{label}]_", f"[{label}]") for line in lines]
 
 
+def _no_type_docstring(app, what, name, obj, options, lines):
+    """A constant without a docstring of its own would show its type's (e.g. numpy.ndarray's): none."""
+    own = type(obj).__doc__
+    if what not in ("data", "attribute") or not isinstance(own, str):
+        return
+    long_lines = [line.strip() for line in lines if len(line.strip()) > 30]
+    if long_lines and sum(line in own for line in long_lines) > 0.8 * len(long_lines):
+        lines.clear()
+
+
 def setup(app):
+    app.connect("autodoc-process-docstring", _no_type_docstring, priority=300)
     app.connect("autodoc-process-docstring", _plain_citations, priority=400)
 
 

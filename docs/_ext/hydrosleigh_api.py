@@ -74,6 +74,8 @@ def module_page(module_name: str, objects, children: list[str]) -> str:
         lines += [f".. {_directive(value)}:: {module_name}.{name}"]
         if inspect.isclass(value) and not issubclass(value, BaseException):
             lines += ["   :members:", "   :show-inheritance:"]
+        elif _directive(value) == "autodata" and len(repr(value)) > 80:
+            lines += ["   :no-value:"]
         lines += [""]
     return "\n".join(lines)
 
