@@ -15,7 +15,14 @@ from ..io.schema import SLEIGH_KINDS
 from ..models.cycles import cycle_measures
 from .spec import case_mapping
 
-__all__ = ["MEASURES", "evaluate_chunk"]
+__all__ = ["MEASURES", "CIRCULATION_COLUMNS", "evaluate_chunk"]
+
+#: Columns of a sweep whose scenario has [fluid] circulation (issue 11).
+CIRCULATION_COLUMNS = ("motion", "critical_energy", "period", "rotation_per_period", "drift_center_x",
+                       "drift_center_y", "drift_velocity_x", "drift_velocity_y", "past_radius", "future_radius")
+# fields of the sleigh without circulation that do not describe a motion with circulation
+_ZERO_CIRCULATION_ONLY = ("radius", "center_point_x", "center_point_y", "center_distance", "turning_angle", "loops",
+                          "limit_rotation", "past_rotation", "sigma", "regime", "max_distance", "settle_time")
 
 MEASURES = ("max_distance", "settle_time")
 DRIVE_MEASURES = ("mean_speed", "mean_turning_rate", "cycle_stable", "max_floquet_multiplier")
@@ -37,6 +44,8 @@ def evaluate_chunk(task: dict) -> list[dict]:
         rows.append(row)
         scenarios.append(scenario)
     _fill_results(rows, scenarios, task["settle_tolerance"], task["with_initial"])
+    if "circulation" in task["base"].get("fluid", {}) or any(p.name == "fluid.circulation" for p in task["parameters"]):
+        _circulation_columns(rows, scenarios)
     if "drive" in task["base"]:
         _drive_measures(rows, scenarios)
     if task["with_initial"] and "blade" in task["base"]:
@@ -68,6 +77,32 @@ def _blade_columns(rows: list[dict], scenarios: list) -> None:
                 values = blade_measures(scenario)
             except HydrosleighError as exc:
                 error = " ".join(str(exc).split())
+        row.update(values)
+        row["error"] = error
+
+
+def _circulation_columns(rows: list[dict], scenarios: list) -> None:
+    """The data of the motion with circulation (:meth:`hydrosleigh.PlanarSleigh.asymptotics`), before
+    ``error``; the batch fields of the sleigh without circulation that do not apply become ``nan``."""
+    for row, scenario in zip(rows, scenarios, strict=True):
+        error = row.pop("error")
+        values = dict.fromkeys(CIRCULATION_COLUMNS, math.nan)
+        if scenario is not None and not error:
+            data = scenario.asymptotics()
+            values.update({key: getattr(data, key) for key in ("motion", "critical_energy", "period",
+                                                               "rotation_per_period", "past_radius", "future_radius")})
+            for key in ("drift_center", "drift_velocity"):
+                pair = getattr(data, key) or (math.nan, math.nan)
+                values[f"{key}_x"], values[f"{key}_y"] = pair
+            values = {key: (math.nan if value is None else value) for key, value in values.items()}
+            if getattr(scenario.sleigh, "chi", 0.0) != 0.0:
+                row.update({key: math.nan for key in _ZERO_CIRCULATION_ONLY if key in row})
+                centres = data.limit_centers or ((math.nan, math.nan), (math.nan, math.nan))
+                for name, centre in zip(("past_center", "limit_center"), centres, strict=True):
+                    if f"{name}_x" in row:
+                        row[f"{name}_x"], row[f"{name}_y"] = centre
+                if "time_shift" in row:
+                    row["time_shift"] = math.nan if data.time_shift is None else data.time_shift
         row.update(values)
         row["error"] = error
 
