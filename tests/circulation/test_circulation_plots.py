@@ -39,3 +39,13 @@ def test_paths_figure_shows_rosette_drift_and_unequal_circles(tmp_path):
     data = cases["asymptotic"][0].asymptotics(*cases["asymptotic"][1])
     assert data.past_radius != pytest.approx(data.future_radius, rel=1e-3)
     assert (tmp_path / "paths.svg").read_text().startswith("<?xml")
+
+
+def test_figures_command_writes_the_circulation_figures(tmp_path, monkeypatch, capsys):
+    import hydrosleigh.plots as plots
+    from hydrosleigh.cli import main
+
+    monkeypatch.setattr(plots, "write_paper_figures", lambda out, fmt: [])  # only the new ones here
+    assert main(["figures", "--out", str(tmp_path), "--format", "svg", "--circulation"]) == 0
+    assert {p.name for p in tmp_path.iterdir()} >= {"circulation_phase.svg", "circulation_paths.svg"}
+    assert "circulation_paths.svg" in capsys.readouterr().out

@@ -15,6 +15,9 @@ def register(subparsers) -> None:
     )
     parser.add_argument("--out", default="figures", metavar="DIR", help="output directory (default: ./figures)")
     parser.add_argument("--format", choices=("png", "svg", "pdf"), default="png", help="file format (default png)")
+    parser.add_argument("--circulation", action="store_true",
+                        help="also the figures of the sleigh with circulation: the phase portrait with the shifted "
+                             "line of equilibria and the critical orbit; rosette, drift and asymptotic paths")
     parser.set_defaults(handler=run)
 
 
@@ -24,6 +27,10 @@ def run(args) -> int:
     out = check_output_directory(args.out, "--out")
     out.mkdir(parents=True, exist_ok=True)
     figures = write_paper_figures(out, args.format)
+    if args.circulation:
+        from ..plots.circulation import write_circulation_figures
+
+        figures = [*figures, *write_circulation_figures(out, args.format)]
     print(f"hydrosleigh figures: wrote {len(figures)} figures and captions.txt to {out}")
     for figure in figures:
         print(f"  {figure.name}")

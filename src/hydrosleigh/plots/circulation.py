@@ -14,7 +14,8 @@ from ..sleigh.planar_inertia import PlanarInertia
 from ._draw import FUTURE_COLOR, PAST_COLOR, PATH_COLOR, figure_and_axes, new_figure
 from ._files import save_if_asked
 
-__all__ = ["circulation_phase_portrait", "circulation_paths_figure", "example_circulation_sleighs"]
+__all__ = ["circulation_phase_portrait", "circulation_paths_figure", "example_circulation_sleighs",
+           "write_circulation_figures"]
 
 ENERGY_RATIOS = (0.25, 0.6, 1.0, 1.6, 3.0)  # H / H_c of the drawn orbits
 
@@ -119,3 +120,15 @@ def circulation_paths_figure(cases=None, *, samples: int = 3000, path=None):
         if ax.get_legend_handles_labels()[0]:
             ax.legend(loc="upper right", fontsize=7)
     return save_if_asked(figure, path)
+
+
+def write_circulation_figures(out, format: str = "png") -> list:
+    """``circulation_phase.<format>`` (the rosette sleigh of :func:`example_circulation_sleighs`) and
+    ``circulation_paths.<format>`` in the directory ``out``; returns their paths."""
+    from pathlib import Path
+
+    out = Path(out)
+    cases = example_circulation_sleighs()
+    circulation_phase_portrait(cases["rosette"][0], path=out / f"circulation_phase.{format}")
+    circulation_paths_figure(cases, path=out / f"circulation_paths.{format}")
+    return [out / f"circulation_phase.{format}", out / f"circulation_paths.{format}"]
