@@ -30,7 +30,7 @@ def run(args) -> int:
         if not getattr(args, name) > 0:
             raise HydrosleighError(f"--{name} must be positive, got {getattr(args, name)}")
     output = check_output_file(args.output, "-o")
-    scenario = load(args.scenario, "animate", SLEIGH_KINDS, vortices=True)
+    scenario = load(args.scenario, "animate", SLEIGH_KINDS, vortices=True, realised=True)
     if scenario.vortices is not None:
         from .vortices import run_animate
 

@@ -40,7 +40,7 @@ def _friction(scenario, value) -> float:
 
 def run(args) -> int:
     out = check_output_directory(args.out, "--out")
-    scenario = load(args.scenario, "compare", SLEIGH_KINDS)
+    scenario = load(args.scenario, "compare", SLEIGH_KINDS, realised=True)
     conflict = realisation_conflict(scenario.sleigh, None)
     if conflict is not None:
         raise ScenarioError(f"compare takes a sleigh without circulation: {conflict[1]}", source=scenario.source,

@@ -75,7 +75,7 @@ def run(args) -> int:
     if args.harmonics < 1 or args.periods < 1:
         raise HydrosleighError("--harmonics and --periods must be positive integers")
     out = check_output_directory(args.out, "--out")
-    scenario = load(args.scenario, "cycle", SLEIGH_KINDS, driven=True)
+    scenario = load(args.scenario, "cycle", SLEIGH_KINDS, driven=True, realised=True)
     sleigh = _driven(scenario)
     guess = (scenario.initial.omega, scenario.initial.v1) if scenario.initial is not None else None
     try:

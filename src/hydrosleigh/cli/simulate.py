@@ -89,7 +89,7 @@ def circulation_lines(a) -> str:
 
 def run(args) -> int:
     out = check_output_directory(args.out, "--out")
-    scenario = load(args.scenario, "simulate", SCENARIO_KINDS, driven=True, vortices=True)
+    scenario = load(args.scenario, "simulate", SCENARIO_KINDS, driven=True, vortices=True, realised=True)
     if scenario.kind == "system":
         return run_system(scenario, args, out)
     if scenario.vortices is not None:
