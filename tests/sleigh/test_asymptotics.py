@@ -88,7 +88,8 @@ def test_stability_eigenvalue_is_minus_s_e_over_d(rng):
         eig = np.linalg.eigvals(jac)
         nonzero = eig[np.argmax(np.abs(eig))]
         assert np.isclose(nonzero, -s * I.E / I.D, rtol=1e-7)
-        assert np.isclose(sleigh.equilibrium_eigenvalue(s), -s * I.E / I.D)
+        assert np.isclose(sleigh.equilibrium_eigenvalue(s), nonzero, rtol=1e-7)
+        assert np.isclose(sleigh.asymptotics().stability_rate, -nonzero / s, rtol=1e-7)
         assert np.allclose(sleigh.linearization(s), jac, atol=1e-7)
         if abs(I.D - 1.0) > 1e-3:
             assert not np.isclose(nonzero, -s * I.E, rtol=1e-3)

@@ -18,6 +18,7 @@ from .._types import PlanarTrajectory
 from .._validate import finite_float, finite_vector, time_grid
 from ..errors import HydrosleighError
 from ..kernels import circulation, circulation_paths
+from ..kernels import sleigh as kernel_sleigh
 from .asymptotics import Asymptotics, asymptotic_data, has_invariant_measure
 from .explicit import TRANSITION, ExplicitSolution, explicit_solution
 from .planar_inertia import PlanarInertia
@@ -111,7 +112,7 @@ class PlanarSleigh:
            eigenvalue is ``-s E / D``: ``s > 0`` stable, as stated. Checked against the numerical
            Jacobian in the tests.
         """
-        return -float(s) * self.inertia.E / self.inertia.D
+        return -float(s) * float(kernel_sleigh.stability_rate(self.inertia.E, self.inertia.D))
 
     def has_invariant_measure(self) -> bool:
         """Smooth invariant measure iff ``L1 = Z = 0`` (Proposition in section 3 of [1]_)."""
