@@ -14,6 +14,7 @@ from scipy.special import beta
 
 from hydrosleigh.inertia.added import added_inertia, ellipse_added_inertia
 from hydrosleigh.inertia.added.boundary_integral import (
+    ConvergenceError,
     boundary_integral_added_inertia,
     discretize,
     kress_log_weights,
@@ -263,9 +264,12 @@ def test_fixed_node_count_and_bad_arguments():
         boundary_integral_added_inertia("not a boundary")
 
 
-def test_unconverged_refinement_warns():
+def test_unconverged_refinement_raises_by_default_and_warns_only_when_asked():
+    with pytest.raises(ConvergenceError, match="max_nodes"):
+        boundary_integral_added_inertia(Ellipse((1.0, 0.02)).boundary(), max_nodes=128)
     with pytest.warns(RuntimeWarning, match="max_nodes"):
-        result = boundary_integral_added_inertia(Ellipse((1.0, 0.02)).boundary(), max_nodes=128)
+        result = boundary_integral_added_inertia(Ellipse((1.0, 0.02)).boundary(), max_nodes=128,
+                                                 on_unconverged="warn")
     assert not result.converged
 
 

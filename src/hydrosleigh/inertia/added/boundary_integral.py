@@ -299,7 +299,7 @@ def _to_body_origin(unit: np.ndarray, curve: _Curve, density: float) -> np.ndarr
 
 def boundary_integral_added_inertia(boundary, density: float = 1.0, *, nodes: int | None = None,
                                     rtol: float | None = None, max_nodes: int = 2048, grading: int = 8,
-                                    on_unconverged: str = "warn",
+                                    on_unconverged: str = "raise",
                                     blas_threads: int | None = None) -> BoundaryIntegralResult:
     """Added inertia of a closed curve about the body origin, in body axes, refined to ``rtol``.
 
@@ -322,9 +322,10 @@ def boundary_integral_added_inertia(boundary, density: float = 1.0, *, nodes: in
         Stop doubling here (at most ``MAX_NODES``).
     grading : int
         Order ``p`` (2 to 16) of Kress's grading at corners.
-    on_unconverged : {"warn", "raise"}
-        What happens when ``rtol`` is not met by ``max_nodes``: a :class:`RuntimeWarning` and a result
-        with ``converged=False``, or :class:`ConvergenceError`. A non-finite tensor or one that is not
+    on_unconverged : {"raise", "warn"}
+        What happens when ``rtol`` is not met by ``max_nodes``: :class:`ConvergenceError` (the default:
+        an unconverged result is never returned silently), or, when asked for explicitly, a
+        :class:`RuntimeWarning` and a result with ``converged=False`` (for convergence studies). A non-finite tensor or one that is not
         positive semidefinite to the estimated accuracy always raises :class:`BoundaryIntegralError`.
     blas_threads : int, optional
         BLAS threads for the dense solve (:mod:`._threads`; default ``HYDROSLEIGH_BLAS_THREADS`` or 1).
