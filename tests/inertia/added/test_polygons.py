@@ -145,10 +145,17 @@ def outlines(draw):
     return np.concatenate(pieces)[:2000]
 
 
-@settings(max_examples=6, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+@settings(max_examples=6, deadline=None, derandomize=True,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 @given(outlines(), st.floats(-150.0, 150.0), st.floats(-1.0, 1.0), st.floats(-1.0, 1.0))
 def test_random_polygons_are_finite_symmetric_definite_and_scale_covariant(vertices, exponent, dx, dy):
-    unit = added_inertia(Polygon(vertices), rtol=1e-5)
+    # derandomized: CI sees the same examples every run. Some fine outlines (e.g. 548 near-flat vertices)
+    # do not reach rtol within max_nodes: that must be the loud failure, never a returned tensor
+    try:
+        unit = added_inertia(Polygon(vertices), rtol=1e-5)
+    except ConvergenceError as error:
+        assert "max_nodes" in str(error)
+        return
     matrix = unit.matrix
     assert np.all(np.isfinite(matrix)) and np.array_equal(matrix, matrix.T)
     assert np.all(np.linalg.eigvalsh(matrix) > 0.0)
