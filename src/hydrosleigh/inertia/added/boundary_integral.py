@@ -325,8 +325,9 @@ def boundary_integral_added_inertia(boundary, density: float = 1.0, *, nodes: in
     on_unconverged : {"raise", "warn"}
         What happens when ``rtol`` is not met by ``max_nodes``: :class:`ConvergenceError` (the default:
         an unconverged result is never returned silently), or, when asked for explicitly, a
-        :class:`RuntimeWarning` and a result with ``converged=False`` (for convergence studies). A non-finite tensor or one that is not
-        positive semidefinite to the estimated accuracy always raises :class:`BoundaryIntegralError`.
+        :class:`RuntimeWarning` and a result with ``converged=False`` (for convergence studies). A
+        non-finite tensor or one that is not positive semidefinite to the estimated accuracy always raises
+        :class:`BoundaryIntegralError`.
     blas_threads : int, optional
         BLAS threads for the dense solve (:mod:`._threads`; default ``HYDROSLEIGH_BLAS_THREADS`` or 1).
 
