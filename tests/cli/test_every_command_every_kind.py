@@ -32,6 +32,9 @@ KINDS = {
                  '[shape]\nkind = "circle"\nradius = 1.0\ncenter = [0.9, 0.0]\n[initial]\nomega = 0.0\nv1 = 1.0\n'
                  + TIME.replace("-5.0", "0.0") + '[[vortex]]\nposition = [7.0, 2.6]\nstrength = 2.5\n',
                  '"body.mass" = { values = [2.0, 3.0] }'),
+    "circulation": ("[inertia]\nJ = 2.0\nL1 = 0.6\nL2 = 0.2\nM = 3.0\nN = 4.0\nZ = 0.5\n"
+                    "conformal_center = [0.5, 0.0]\n[fluid]\ncirculation = 2.0\n[initial]\nomega = 0.25\nv1 = 0.1\n"
+                    + TIME, '"fluid.circulation" = { values = [2.0, 1.0] }'),
     "friction blade": ("[inertia]\nJ = 5.0\nL1 = 1.5\nL2 = 0.9\nM = 6.1\nN = 14.2\nZ = 4.4\n"
                        '[blade]\nmodel = "friction"\nfriction = 100.0\n' + SLEIGH_INITIAL
                        + TIME.replace("-5.0", "0.0"), '"blade.friction" = { values = [100.0, 1000.0] }'),
@@ -71,10 +74,10 @@ def _arguments(command: str, scenario, tmp_path, parameters: str) -> list[str]:
 # what each command does with each kind: 0 runs, 2 refuses with one line
 EXPECTED = {
     "simulate": dict.fromkeys(KINDS, 0),
-    "asymptotics": FREE,
-    "animate": {**FREE, "vortices": 0, "friction blade": 0},
+    "asymptotics": {**FREE, "circulation": 0},
+    "animate": {**FREE, "vortices": 0, "friction blade": 0, "circulation": 0},
     "report": FREE,
-    "sweep": {kind: 0 if kind in (*SLEIGH, "driven", "friction blade") else 2 for kind in KINDS},
+    "sweep": {kind: 0 if kind in (*SLEIGH, "driven", "friction blade", "circulation") else 2 for kind in KINDS},
     "cycle": {kind: 0 if kind == "driven" else 2 for kind in KINDS},
     "added-inertia": dict.fromkeys(KINDS, 2),
     "figures": dict.fromkeys(KINDS, 2),

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from ..errors import ScenarioError
 from ..io.atomic import check_output_file
 from ._common import SLEIGH_KINDS, load
 
@@ -25,6 +26,11 @@ def run(args) -> int:
 
     output = check_output_file(args.output, "-o")
     scenario = load(args.scenario, "report", SLEIGH_KINDS)
+    if getattr(scenario.sleigh, "circulation", 0.0) != 0.0:
+        # the report's explicit solution, phase portrait and Theorem 4.2 are the zero-circulation sleigh's
+        raise ScenarioError("report takes a sleigh without circulation (its explicit solution, phase portrait and "
+                            "limit circles are the reference paper's); use simulate, asymptotics or figures "
+                            "--circulation", source=scenario.source, field="fluid.circulation")
     write_report(output, scenario.sleigh, scenario.initial, scenario.times, scenario.geometry,
                  source=scenario.source)
     print(f"hydrosleigh report: {scenario.source}: wrote {output} ({output.stat().st_size} bytes)")
