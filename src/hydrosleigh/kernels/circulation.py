@@ -71,6 +71,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .sleigh import line_energy, reduced_determinant
+
 __all__ = [
     "MOTIONS",
     "gyroscopic_matrix",
@@ -116,7 +118,7 @@ def reduced_rhs(J, L1, L2, M, Z, chi, omega, v1):
     .. math:: \\dot\\omega = \\tfrac1D W(L_2\\omega - Mv_1),\\quad \\dot v_1 = \\tfrac1D W(J\\omega - L_2v_1),
               \\quad W = L_1\\omega + Zv_1 - \\kappa c_1
     """
-    D = M * J - L2 * L2
+    D = reduced_determinant(J, L2, M)
     factor = (L1 * omega + Z * v1 - chi) / D
     return factor * (L2 * omega - M * v1), factor * (J * omega - L2 * v1)
 
@@ -132,8 +134,8 @@ def critical_energy(J, L1, L2, M, Z, chi):
     Below it the motion is periodic, above it asymptotic; ``inf`` when ``E = 0`` and ``chi != 0`` (every
     motion periodic), ``0`` when ``chi = 0`` (every motion asymptotic, as without circulation).
     """
-    D = M * J - L2 * L2
-    E = J * Z * Z + 2.0 * L1 * L2 * Z + M * L1 * L1
+    D = reduced_determinant(J, L2, M)
+    E = line_energy(J, L1, L2, M, Z)
     with np.errstate(divide="ignore", invalid="ignore"):
         return np.where(chi == 0.0, 0.0, np.where(E > 0.0, 0.5 * D * chi * chi / np.where(E > 0, E, 1.0), np.inf))
 
@@ -145,7 +147,7 @@ def tangent_point(J, L1, L2, M, Z, chi):
     The shifted line is ``tangent_point + s (-Z, L1)``; at that point the nonzero eigenvalue of the
     linearisation is ``-s E / D``, as without circulation.
     """
-    E = J * Z * Z + 2.0 * L1 * L2 * Z + M * L1 * L1
+    E = line_energy(J, L1, L2, M, Z)
     return chi * (M * L1 + L2 * Z) / E, chi * (L1 * L2 + J * Z) / E
 
 
@@ -154,8 +156,8 @@ def ellipse_basis(J, L1, L2, M, Z):
     ``(e1_omega, e1_v1, e2_omega, e2_v1)``: ``e1 = (-Z, L1)/sqrt(E)``,
     ``e2 = (Z L2 + M L1, L1 L2 + Z J)/sqrt(D E)``; for ``E = 0``, ``e1 = (1, 0)/sqrt(J)``,
     ``e2 = -(L2, J)/sqrt(J D)``. Both satisfy ``Omega K e1 = -sqrt(D) e2``."""
-    D = M * J - L2 * L2
-    E = J * Z * Z + 2.0 * L1 * L2 * Z + M * L1 * L1
+    D = reduced_determinant(J, L2, M)
+    E = line_energy(J, L1, L2, M, Z)
     positive = E > 0.0
     root_e = np.sqrt(np.where(positive, E, 1.0))
     root_d = np.sqrt(D)
@@ -197,8 +199,8 @@ def parameters(J, L1, L2, M, Z, chi, omega0, v10) -> Parameters:
     * asymptotic: ``sinh psi0 = lambda sqrt(D) p / (R0 |W0|)``;
     * critical: ``psi0 = sqrt(E/D) p / |W0|``.
     """
-    D = M * J - L2 * L2
-    E = J * Z * Z + 2.0 * L1 * L2 * Z + M * L1 * L1
+    D = reduced_determinant(J, L2, M)
+    E = line_energy(J, L1, L2, M, Z)
     e1w, e1v, e2w, e2v = ellipse_basis(J, L1, L2, M, Z)
     k1 = (J * e1w - L2 * e1v, M * e1v - L2 * e1w)  # K e1
     k2 = (J * e2w - L2 * e2v, M * e2v - L2 * e2w)

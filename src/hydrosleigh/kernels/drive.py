@@ -41,6 +41,7 @@ References
 from __future__ import annotations
 
 from ._jit import jit
+from .sleigh import reduced_determinant
 
 __all__ = ["driven_sleigh_rhs", "driven_sleigh_jacobian", "driven_sleigh_energy", "balance_residuals"]
 
@@ -48,7 +49,7 @@ __all__ = ["driven_sleigh_rhs", "driven_sleigh_jacobian", "driven_sleigh_energy"
 @jit
 def driven_sleigh_rhs(omega, v1, u, f_omega, f_1, J, L1, L2, M, Z):
     """``(omega', v1')`` of the driven sleigh (module docstring; ``J`` is the effective ``J_e``)."""
-    D = J * M - L2 * L2
+    D = reduced_determinant(J, L2, M)
     K = L1 * omega + Z * v1
     d_omega = (K * (L2 * omega - M * v1) + M * (f_omega - u) + L2 * f_1) / D
     d_v1 = (K * (J * omega - L2 * v1) + L2 * (f_omega - u) + J * f_1) / D
@@ -61,7 +62,7 @@ def driven_sleigh_jacobian(omega, v1, dfw_dw, dfw_dv, df1_dw, df1_dv, J, L1, L2,
 
     Returns ``(a11, a12, a21, a22)`` with ``a12 = d omega' / d v1`` and so on.
     """
-    D = J * M - L2 * L2
+    D = reduced_determinant(J, L2, M)
     K = L1 * omega + Z * v1
     g1 = L2 * omega - M * v1
     g2 = J * omega - L2 * v1

@@ -48,6 +48,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .sleigh import line_energy, reduced_determinant
+
 __all__ = [
     "blade_reaction",
     "effective_normal_inertia",
@@ -70,7 +72,7 @@ def blade_reaction(J, L1, L2, M, Z, omega, v1):
 
     i.e. ``d/dt (L1 omega + Z v1) + omega p1`` with eq. (16) of [1].
     """
-    D = M * J - L2 * L2
+    D = reduced_determinant(J, L2, M)
     k = J * omega - L2 * v1
     p1 = M * v1 - L2 * omega
     return (L1 * omega + Z * v1) * (Z * k - L1 * p1) / D + omega * p1
@@ -81,14 +83,14 @@ def effective_normal_inertia(J, L1, L2, M, N, Z):
 
     ``v2`` relaxes at the rate ``chi / N_eff`` under the friction ``-chi v2``.
     """
-    D = M * J - L2 * L2
-    det = N * D - J * Z * Z - 2.0 * L1 * L2 * Z - M * L1 * L1
+    D = reduced_determinant(J, L2, M)
+    det = N * D - line_energy(J, L1, L2, M, Z)
     return det / D
 
 
 def slow_velocities(J, L1, L2, M, N, Z, k, p1, v2):
     """``(omega, v1, p2)`` from ``(k, p1)`` and ``v2``: rows 1, 2 of ``mu = I xi`` solved for (omega, v1)."""
-    D = M * J - L2 * L2
+    D = reduced_determinant(J, L2, M)
     a, b = k - L1 * v2, p1 - Z * v2
     omega = (M * a + L2 * b) / D
     v1 = (L2 * a + J * b) / D
@@ -106,7 +108,7 @@ def slow_momentum_rhs(J, L1, L2, M, N, Z, chi, k, p1):
     Returns ``(k', p1', omega, v1, v2)``. The vector field is that of the friction sleigh on its slow
     manifold up to ``O(chi^-2)``.
     """
-    D = M * J - L2 * L2
+    D = reduced_determinant(J, L2, M)
     omega0 = (M * k + L2 * p1) / D
     v10 = (L2 * k + J * p1) / D
     v2 = -blade_reaction(J, L1, L2, M, Z, omega0, v10) / chi
@@ -127,7 +129,7 @@ def circle_constants(J, L1, L2, M, N, Z):
     ``E = J Z^2 + 2 L1 L2 Z + M L1^2`` (eq. (19) of [1]), ``K = Z (L2 Z + M L1)`` (the reaction on the
     circle is ``-K s^2``), ``Q = K^3 / (E Z^2) - N K`` (the first-order change of the radius).
     """
-    E = J * Z * Z + 2.0 * L1 * L2 * Z + M * L1 * L1
+    E = line_energy(J, L1, L2, M, Z)
     K = Z * (L2 * Z + M * L1)
     return E, K, K**3 / (E * Z * Z) - N * K
 
@@ -157,7 +159,7 @@ def straight_line_energy_loss(J, L1, L2, M, chi, omega0, v10):
     ``|omega'| = (|L1|/D) |omega| sqrt(2HM - D omega^2)`` on the energy ellipse. ``omega0 = 0`` is an
     equilibrium (no loss).
     """
-    D = M * J - L2 * L2
+    D = reduced_determinant(J, L2, M)
     H = 0.5 * (J * omega0 * omega0 + M * v10 * v10 - 2.0 * L2 * omega0 * v10)
     top = (2.0 * H * M) ** 1.5
     rest = np.maximum(2.0 * H * M - D * omega0 * omega0, 0.0) ** 1.5
@@ -174,7 +176,7 @@ def vakonomic_rhs(J, L2, M, k, p1, p2):
 
     Returns ``(k', p1', p2', omega, v1)``.
     """
-    D = M * J - L2 * L2
+    D = reduced_determinant(J, L2, M)
     omega = (M * k + L2 * p1) / D
     v1 = (L2 * k + J * p1) / D
     return -v1 * p2, omega * p2, -omega * p1, omega, v1
