@@ -118,14 +118,23 @@ def _integrate(field, y0, t, parameters, events, rtol, atol) -> np.ndarray:
     return np.concatenate([one_way(t[t < 0.0][::-1])[:, ::-1], one_way(t[t >= 0.0])], axis=1).T
 
 
-def _common(radius, mass, density, circulation, min_gap):
-    return (finite_float(radius, "radius", positive=True), finite_float(mass, "mass", nonnegative=True),
-            finite_float(density, "density", positive=True), finite_float(circulation, "circulation"),
-            finite_float(min_gap, "min_gap", positive=True))
+class _CircularBody:
+    """What the free and the bladed cylinder share: their validated common fields and the total mass."""
+
+    def _check_common(self) -> None:
+        checks = {"radius": {"positive": True}, "mass": {"nonnegative": True}, "density": {"positive": True},
+                  "circulation": {}, "min_gap": {"positive": True}}
+        for name, kind in checks.items():
+            object.__setattr__(self, name, finite_float(getattr(self, name), name, **kind))
+
+    @property
+    def total_mass(self) -> float:
+        """Body plus added mass, ``m + rho pi a^2`` (Lamb, *Hydrodynamics*, art. 68)."""
+        return self.mass + self.density * np.pi * self.radius**2
 
 
 @dataclass(frozen=True, eq=False)
-class CylinderWithVortices:
+class CylinderWithVortices(_CircularBody):
     """A circular cylinder of ``radius`` and ``mass`` (per unit length) with its own ``circulation``, in
     fluid of ``density``; see :mod:`hydrosleigh.kernels.vortices` for the equations and their sources.
 
@@ -141,14 +150,7 @@ class CylinderWithVortices:
     min_gap: float = 1e-3
 
     def __post_init__(self):
-        values = _common(self.radius, self.mass, self.density, self.circulation, self.min_gap)
-        for name, value in zip(("radius", "mass", "density", "circulation", "min_gap"), values, strict=True):
-            object.__setattr__(self, name, value)
-
-    @property
-    def total_mass(self) -> float:
-        """Body plus added mass, ``m + rho pi a^2`` (Lamb, *Hydrodynamics*, art. 68)."""
-        return self.mass + self.density * np.pi * self.radius**2
+        self._check_common()
 
     def simulate(self, center, velocity, vortices, t, *, rtol: float = 1e-12, atol: float = 1e-12) -> VortexRun:
         """Integrate from the data at ``t = 0`` (``t`` increasing; negative times integrate backwards).
@@ -177,7 +179,7 @@ class CylinderWithVortices:
 
 
 @dataclass(frozen=True, eq=False)
-class BladedCylinderWithVortices:
+class BladedCylinderWithVortices(_CircularBody):
     """A circular body with a blade, among point vortices (:func:`hydrosleigh.kernels.vortices.bladed_field`).
 
     The blade touches the plane at ``contact_point`` = ``(p1, p2)``, the body coordinates of P relative to
@@ -196,15 +198,10 @@ class BladedCylinderWithVortices:
     min_gap: float = 1e-3
 
     def __post_init__(self):
-        values = _common(self.radius, self.mass, self.density, self.circulation, self.min_gap)
-        for name, value in zip(("radius", "mass", "density", "circulation", "min_gap"), values, strict=True):
-            object.__setattr__(self, name, value)
+        self._check_common()
         object.__setattr__(self, "inertia", finite_float(self.inertia, "inertia", positive=True))
         object.__setattr__(self, "contact_point", tuple(finite_vector(self.contact_point, "contact_point", 2)))
 
-    @property
-    def total_mass(self) -> float:
-        return self.mass + self.density * np.pi * self.radius**2
 
     def sleigh_inertia(self):
         """The equivalent total tensor about P (no vortices): ``Z = 0``, ``M = N = m_t``, ``L1 = -m_t p1``,
