@@ -175,3 +175,20 @@ def test_random_polygons_are_finite_symmetric_definite_and_scale_covariant(verti
     back = scaled.about(shift) / np.outer(factors, factors)
     # tolerance: the two solves differ by round-off, or by one doubling more or less near rtol
     assert np.max(np.abs(back - matrix)) <= 10.0 * 1e-5 * np.max(np.abs(matrix))
+    # and through the sleigh: the polygon's fluid plus a body (mass 1 at the centroid, blade at the origin),
+    # about P; the limit radius is a length, so it scales with the outline when the tensor is scaled alike
+    from hydrosleigh import PlanarInertia, PlanarSleigh
+    from hydrosleigh.inertia.rigid import planar_rigid_inertia
+
+    body = planar_rigid_inertia(1.0, 0.3, (0.4, 0.2))
+    fluid_at_p = unit.matrix
+    sleigh = PlanarSleigh(PlanarInertia.from_matrix(fluid_at_p + body))
+    data = sleigh.asymptotics()
+    assert all(np.isfinite(getattr(data, name)) for name in ("D", "E", "alpha", "c1"))
+    if scale**4 > 1e-200 and scale < 1e40:
+        scaled_body = body * np.outer(factors, factors)
+        tensor = PlanarInertia.from_matrix(fluid_at_p * np.outer(factors, factors) + scaled_body)
+        scaled_data = PlanarSleigh(tensor).asymptotics()
+        if data.radius is not None:
+            assert scaled_data.radius == pytest.approx(scale * data.radius, rel=1e-9)
+        assert scaled_data.alpha == pytest.approx(data.alpha, rel=1e-9)
