@@ -41,7 +41,7 @@ from ..forces import GyroscopicForce
 from ..kernels import circulation as kc
 from ..kernels import circulation_paths as kp
 from ..sleigh.asymptotics import Asymptotics
-from ..sleigh.planar import PlanarSleigh
+from ..sleigh.planar import PlanarSleigh, check_sleigh_fields
 from ..sleigh.planar_inertia import PlanarInertia
 
 __all__ = ["CirculationSleigh", "circulatory_force", "chaplygin_lamb_body",
@@ -124,11 +124,7 @@ class CirculationSleigh:
     conformal_center: tuple = (0.0, 0.0)
 
     def __post_init__(self):
-        if not isinstance(self.inertia, PlanarInertia):
-            object.__setattr__(self, "inertia", PlanarInertia.from_matrix(self.inertia))
-        object.__setattr__(self, "circulation", finite_float(self.circulation, "circulation"))
-        object.__setattr__(self, "density", finite_float(self.density, "density", nonnegative=True))
-        object.__setattr__(self, "conformal_center", conformal_center_value(self.conformal_center))
+        check_sleigh_fields(self)
 
     @classmethod
     def from_geometry(cls, geometry) -> CirculationSleigh:

@@ -24,7 +24,19 @@ from .explicit import TRANSITION, ExplicitSolution, explicit_solution
 from .planar_inertia import PlanarInertia
 from .trajectory import exact_state, limit_centres
 
-__all__ = ["PlanarSleigh"]
+__all__ = ["PlanarSleigh", "check_sleigh_fields"]
+
+
+def check_sleigh_fields(sleigh) -> None:
+    """Validate the fields a sleigh with circulation has (``inertia``, ``circulation``, ``density``,
+    ``conformal_center``) on the frozen dataclass ``sleigh``; shared by :class:`PlanarSleigh` and
+    :class:`hydrosleigh.models.circulation.CirculationSleigh`."""
+    if not isinstance(sleigh.inertia, PlanarInertia):
+        object.__setattr__(sleigh, "inertia", PlanarInertia.from_matrix(sleigh.inertia))
+    object.__setattr__(sleigh, "circulation", finite_float(sleigh.circulation, "circulation"))
+    object.__setattr__(sleigh, "density", finite_float(sleigh.density, "density", nonnegative=True))
+    centre = finite_vector(sleigh.conformal_center, "conformal_center", 2)
+    object.__setattr__(sleigh, "conformal_center", (float(centre[0]), float(centre[1])))
 
 
 @dataclass(frozen=True)
@@ -43,12 +55,7 @@ class PlanarSleigh:
     conformal_center: tuple = (0.0, 0.0)
 
     def __post_init__(self):
-        if not isinstance(self.inertia, PlanarInertia):
-            object.__setattr__(self, "inertia", PlanarInertia.from_matrix(self.inertia))
-        object.__setattr__(self, "circulation", finite_float(self.circulation, "circulation"))
-        object.__setattr__(self, "density", finite_float(self.density, "density", nonnegative=True))
-        centre = finite_vector(self.conformal_center, "conformal_center", 2)
-        object.__setattr__(self, "conformal_center", (float(centre[0]), float(centre[1])))
+        check_sleigh_fields(self)
 
     @property
     def kappa(self) -> float:
