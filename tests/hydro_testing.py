@@ -2,6 +2,22 @@
 
 import numpy as np
 
+# the tensor of the reference example with initial data: a sleigh scenario for tests to add a [time] table to
+TENSOR_SCENARIO = """
+[inertia]
+J = 5.0
+L1 = 1.5
+L2 = 0.9
+M = 6.1
+N = 14.2
+Z = 4.4
+
+[initial]
+omega = 0.3
+v1 = -1.0
+
+"""
+
 
 def random_spd(rng: np.random.Generator, n: int, condition: float = 20.0) -> np.ndarray:
     """A random symmetric positive-definite matrix with eigenvalues in [1, condition]."""

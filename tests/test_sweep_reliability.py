@@ -19,20 +19,9 @@ from hydrosleigh.cli import main
 from hydrosleigh.errors import HydrosleighError
 from hydrosleigh.sweep.store import ChunkStore, OutputLock
 
-BASE = """
-[inertia]
-J = 5.0
-L1 = 1.5
-L2 = 0.9
-M = 6.1
-N = 14.2
-Z = 4.4
+from hydro_testing import TENSOR_SCENARIO
 
-[initial]
-omega = 0.3
-v1 = -1.0
-
-[time]
+BASE = TENSOR_SCENARIO + """[time]
 start = -20.0
 stop = 60.0
 samples = {samples}

@@ -10,20 +10,9 @@ import pytest
 
 from hydrosleigh.cli import main
 
-GOOD_TENSOR = """
-[inertia]
-J = 5.0
-L1 = 1.5
-L2 = 0.9
-M = 6.1
-N = 14.2
-Z = 4.4
+from hydro_testing import TENSOR_SCENARIO
 
-[initial]
-omega = 0.3
-v1 = -1.0
-
-[time]
+GOOD_TENSOR = TENSOR_SCENARIO + """[time]
 start = -20.0
 stop = 20.0
 samples = 101

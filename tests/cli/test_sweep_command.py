@@ -8,20 +8,9 @@ import pytest
 
 from hydrosleigh.cli import main
 
-SWEEP = """
-[inertia]
-J = 5.0
-L1 = 1.5
-L2 = 0.9
-M = 6.1
-N = 14.2
-Z = 4.4
+from hydro_testing import TENSOR_SCENARIO
 
-[initial]
-omega = 0.3
-v1 = -1.0
-
-[time]
+SWEEP = TENSOR_SCENARIO + """[time]
 start = -10.0
 stop = 30.0
 samples = 101

@@ -9,20 +9,9 @@ from realisation_common import HYDRO
 import hydrosleigh as hs
 from hydrosleigh.cli import main
 
-BASE = """
-[inertia]
-J = 5.0
-L1 = 1.5
-L2 = 0.9
-M = 6.1
-N = 14.2
-Z = 4.4
+from hydro_testing import TENSOR_SCENARIO
 
-[initial]
-omega = 0.3
-v1 = -1.0
-
-[time]
+BASE = TENSOR_SCENARIO + """[time]
 start = 0.0
 stop = 6.0
 samples = 61
