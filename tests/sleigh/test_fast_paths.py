@@ -93,27 +93,29 @@ def test_fast_paths_equal_the_general_quadrature(tensor, engine):
 
 @pytest.mark.parametrize("alpha, c", [(-1.6, 0.87), (0.0, 0.0), (3.0, -2.0), (-10.0, 5.0), (1e-160, 1.0),
                                       (30.0, 0.1), (0.2, 8.0)])
-def test_tail_series_against_mpmath_quadrature(alpha, c):
-    """int_T^inf sech s e^{i phi(s)} ds by the series of kernels.tail against mpmath's Gauss-Legendre quadrature at
-    20 digits over [T, T + 40] (independent: the integrand written out in mpmath; beyond T + 40 it is below
-    1e-18): 1e-16 absolute (the integral is at most pi)."""
+@pytest.mark.parametrize("side", [1.0, -1.0])
+def test_tail_series_against_mpmath_quadrature(alpha, c, side):
+    """int_T^inf (and int_-inf^-T) of sech s e^{i phi(s)} by the per-sample series of kernels.drift_series against
+    mpmath's Gauss-Legendre quadrature at 20 digits over 40 units past T (independent: the integrand written out
+    in mpmath; beyond it the integrand is below 1e-18): 1e-16 absolute (the integral is at most pi)."""
     mp = pytest.importorskip("mpmath")
-    from hydrosleigh.kernels import tail as kt
+    from hydrosleigh.kernels import drift_series as ds
 
     mp.mp.dps = 20
-    h = kt.tail_buffer()
-    start, terms = kt.tail_coefficients(alpha, c, h)
-    assert terms > 0 and start in kt.TAIL_STARTS
-    reach = kt.tail_reach(h, start)
+    gamma = ds.tail_buffer()
+    start, terms = ds.tail_coefficients(c, alpha, gamma)
+    assert terms > 0 and start in ds.TAIL_STARTS
+    reach = ds.tail_reach(gamma, start)
 
     def phi(s):
         return c * (2 * mp.atan(mp.e**s) - mp.pi / 2) + alpha * mp.log(2 * mp.cosh(s)) + mp.mpf("0.3")
 
     for T in (start, start + 4.0):
-        pieces = mp.linspace(T, T + 40, 41 if abs(alpha) < 10 else 241)
+        ends = (T, T + 40) if side > 0 else (-T - 40, -T)
+        pieces = mp.linspace(*ends, 41 if abs(alpha) < 10 else 241)
         exact = mp.quad(lambda s: mp.sech(s) * mp.expj(phi(s)), pieces, method="gauss-legendre")
-        p = float(phi(mp.mpf(T)))
-        got = kt.tail_integral(h, kt.terms_at(terms, reach, T - start), np.exp(-T), np.cos(p), np.sin(p))
+        p = float(phi(mp.mpf(side * T)))
+        got = ds.tail_drift(gamma, ds.terms_at(terms, reach, T - start), np.exp(-T), side, np.cos(p), np.sin(p))
         assert abs(got[0] - float(exact.real)) < 1e-16 and abs(got[1] - float(exact.imag)) < 1e-16, T
 
 
@@ -121,10 +123,10 @@ def test_new_kernels_agree_across_engines():
     """The kernels the compiled loop adds (heading from its parts, tanh from e^2, the body point from cos and
     sin, the momenta and the reaction, the series) on scalars, in Python and compiled: 1e-12 relative."""
     pytest.importorskip("numba", reason="numba (the [fast] extra) is not installed")
+    from hydrosleigh.kernels import drift_series as ds
     from hydrosleigh.kernels import reaction as kr
     from hydrosleigh.kernels import sleigh as ks
     from hydrosleigh.kernels import special
-    from hydrosleigh.kernels import tail as kt
     from hydrosleigh.kernels._jit import compiled
 
     def same(kernel, *args):
@@ -140,10 +142,11 @@ def test_new_kernels_agree_across_engines():
         same(ks.body_point_cs, 1.0, -2.0, np.cos(s), np.sin(s), 0.34)
         same(kr.blade_momenta, 5.0, 0.9, 6.1, 0.7, -1.0, 5.3, 0.3 * s / (1 + abs(s)), -1.0, e)
         same(kr.blade_reaction, 0.9, 6.1, 0.7, -1.0, 5.3, 0.3, -1.0, np.tanh(s), 2 * e / (1 + e2))
-    h = kt.tail_buffer()
-    start, terms = kt.tail_coefficients(-1.6, 0.87, h)
-    fast = kt.tail_buffer()
-    assert compiled(kt.tail_coefficients)(-1.6, 0.87, fast) == (start, terms)
+    h = ds.tail_buffer()
+    start, terms = ds.tail_coefficients(0.87, -1.6, h)
+    fast = ds.tail_buffer()
+    assert compiled(ds.tail_coefficients)(0.87, -1.6, fast) == (start, terms)
     np.testing.assert_allclose(fast[:terms + 1], h[:terms + 1], rtol=1e-12, atol=0.0)
     for u in (np.exp(-start), 1e-5, 0.0):
-        same(kt.tail_integral, h, terms, u, 0.6, 0.8)
+        for side in (1.0, -1.0):
+            same(ds.tail_drift, h, terms, u, side, 0.6, 0.8)

@@ -25,11 +25,11 @@ import math
 import numpy as np
 
 from ._jit import jit
+from .drift_series import TAIL_TERMS, tail_coefficients, tail_drift, tail_reach, terms_at
 from .positions import T_CUT, _gauss, _running_on_grid, clamp, grid_layout, panel_width
 from .reaction import blade_momenta, blade_reaction
 from .sleigh import body_point, body_point_cs, heading, heading_from, heading_offset, point_c, unit_velocities
 from .special import exp_parts, tanh_from
-from .tail import TAIL_TERMS, tail_coefficients, tail_integral, tail_reach, terms_at
 
 __all__ = ["GRID_RTOL", "equally_spaced", "composite_gauss", "grid_states"]
 
@@ -138,23 +138,21 @@ def _drift_at_samples(A, tau0, width, window, lower, upper, t, first, last, node
 
 
 @jit
-def _tails(alpha, sigma_c1, offset_phi, line, ahead, behind):
-    """``(window, terms_ahead, terms_behind)``: the series of :mod:`hydrosleigh.kernels.tail` for ``T > window``
-    (coefficients in ``ahead``) and ``T < -window`` (``behind``, ``c -> -c``), or ``T_CUT`` and no terms."""
+def _tails(alpha, sigma_c1, offset_phi, line, gamma):
+    """``(window, terms)``: the series of :mod:`hydrosleigh.kernels.drift_series` for ``|T| > window``
+    (coefficients in ``gamma``; both sides share them), or ``T_CUT`` and no terms."""
     if line:
-        return T_CUT, 0, 0
-    start_ahead, terms_ahead = tail_coefficients(alpha, sigma_c1, ahead)
-    start_behind, terms_behind = tail_coefficients(alpha, -sigma_c1, behind)
-    window = max(start_ahead, start_behind)
-    if terms_ahead == 0 or terms_behind == 0 or window > T_CUT:
-        return T_CUT, 0, 0
-    return window, terms_ahead, terms_behind
+        return T_CUT, 0
+    window, terms = tail_coefficients(sigma_c1, alpha, gamma)
+    if terms == 0 or window > T_CUT:
+        return T_CUT, 0
+    return window, terms
 
 
 @jit
-def _tail_at(h, terms, T, phi):
-    """``int_T^inf`` (``T > 0``) or ``int_{-inf}^T`` (``T < 0``, coefficients of ``-c``) of the C integrand."""
-    return tail_integral(h, terms, math.exp(-abs(T)), math.cos(phi), math.sin(phi))
+def _tail_at(gamma, terms, T, phi):
+    """``int_T^inf`` (``T > 0``) or ``int_{-inf}^T`` (``T < 0``) of the C integrand."""
+    return tail_drift(gamma, terms, math.exp(-abs(T)), 1.0 if T > 0.0 else -1.0, math.cos(phi), math.sin(phi))
 
 
 @jit
@@ -168,18 +166,18 @@ def grid_states(A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0, t, 
     them.
     """
     n, m = omega.shape
-    ahead, behind = np.empty(TAIL_TERMS + 1, dtype=np.complex128), np.empty(TAIL_TERMS + 1, dtype=np.complex128)
+    gamma = np.empty(TAIL_TERMS + 1, dtype=np.complex128)
     for i in range(n):
         sigma_c1, sigma_c2 = sigma[i] * c1[i], sigma[i] * c2[i]
         width = panel_width(alpha[i], sigma_c1)
         offset_phi = heading_offset(tau0[i], sigma_c1, alpha[i], phi0[i])
         offset, scale = point_c(sigma[i], Z[i], L1[i], D[i])
         line = Z[i] == 0.0
-        window, terms_ahead, terms_behind = _tails(alpha[i], sigma_c1, offset_phi, line, ahead, behind)
+        window, terms = _tails(alpha[i], sigma_c1, offset_phi, line, gamma)
         first, last = _sample_fields(i, A[i], tau0[i], sigma[i], alpha[i], beta[i], sigma_c1, sigma_c2, offset_phi,
                                      window, t, omega, v1, phi, x, physical, reaction)
         lower, upper = -window, window
-        if terms_ahead > 0 and last > first and A[i] * (t[m - 1] - t[0]) / (m - 1) <= width:
+        if terms > 0 and last > first and A[i] * (t[m - 1] - t[0]) / (m - 1) <= width:
             # a fine grid: the run takes in the first samples past the window, whose drift the panels give for
             # nothing, and the series continues from them (no Gauss rules to +-window)
             first, last = max(first - 1, 0), min(last + 1, m - 1)
@@ -188,18 +186,17 @@ def grid_states(A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0, t, 
             A[i], tau0[i], width, window, lower, upper, t, first, last, nodes, weights, antiderivative_t, sigma_c1,
             alpha[i], offset_phi, line, beta[i], sigma_c2, x[i], y[i])
         anchor_x, anchor_y = 0.0, 0.0  # int_{tau0}^{clamp(tau0)}: the series beyond the window, else C frozen
-        reach_ahead = reach_behind = 0.0
-        if terms_ahead > 0:
-            reach_ahead, reach_behind = tail_reach(ahead, window), tail_reach(behind, window)
-            at_ahead = _tail_at(ahead, terms_ahead, upper, heading(upper, sigma_c1, alpha[i], offset_phi)[0])
-            at_behind = _tail_at(behind, terms_behind, lower, heading(lower, sigma_c1, alpha[i], offset_phi)[0])
+        reach = 0.0
+        if terms > 0:
+            reach = tail_reach(gamma, window)
+            at_ahead = _tail_at(gamma, terms, upper, heading(upper, sigma_c1, alpha[i], offset_phi)[0])
+            at_behind = _tail_at(gamma, terms, lower, heading(lower, sigma_c1, alpha[i], offset_phi)[0])
             past_x, past_y = past_x - at_behind[0], past_y - at_behind[1]  # R(T) = R(lo) + I-(T) - I-(lo)
             future_x, future_y = future_x + at_ahead[0], future_y + at_ahead[1]  # R(T) = R(up) + I+(up) - I+(T)
             if abs(tau0[i]) > window:  # int_{tau0}^{+-window} = I+(tau0) - I+(window), or I-(-window) - I-(tau0)
                 side = 1.0 if tau0[i] > 0.0 else -1.0
-                h, terms = (ahead, terms_ahead) if tau0[i] > 0.0 else (behind, terms_behind)
-                start = _tail_at(h, terms, tau0[i], phi0[i])
-                edge = _tail_at(h, terms, side * window, heading(side * window, sigma_c1, alpha[i], offset_phi)[0])
+                start = _tail_at(gamma, terms, tau0[i], phi0[i])
+                edge = _tail_at(gamma, terms, side * window, heading(side * window, sigma_c1, alpha[i], offset_phi)[0])
                 anchor_x, anchor_y = side * (start[0] - edge[0]), side * (start[1] - edge[1])
         cx0, cy0 = body_point(x0[i], y0[i], phi0[i], offset)
         cx0, cy0 = cx0 + scale * anchor_x, cy0 + scale * anchor_y
@@ -209,14 +206,14 @@ def grid_states(A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0, t, 
             while behind_end < m and A[i] * t[behind_end] + tau0[i] < 0.0:
                 behind_end += 1
             ahead_start = behind_end
-        tail = terms_ahead > 0
+        tail = terms > 0
         frame = (scale, cx0, cy0, -offset)
-        _place(i, 0, behind_end, 1.0, behind, terms_behind, reach_behind, window, past_x, past_y, A[i], tau0[i],
+        _place(i, 0, behind_end, 1.0, gamma, terms, reach, window, past_x, past_y, A[i], tau0[i],
                beta[i], t, phi, x, y, frame, line, tail)
         for k in range(behind_end, ahead_start):
             x[i, k], y[i, k] = body_point_cs(scale * x[i, k] + cx0, scale * y[i, k] + cy0, math.cos(phi[i, k]),
                                              math.sin(phi[i, k]), -offset)
-        _place(i, ahead_start, m, -1.0, ahead, terms_ahead, reach_ahead, window, future_x, future_y, A[i], tau0[i],
+        _place(i, ahead_start, m, -1.0, gamma, terms, reach, window, future_x, future_y, A[i], tau0[i],
                beta[i], t, phi, x, y, frame, line, tail)
 
 
@@ -232,7 +229,7 @@ def _place(i, start, stop, side, h, terms, reach, window, edge_x, edge_y, A, tau
         T = A * t[k] + tau0
         rx, ry = edge_x, edge_y
         if tail:
-            gx, gy = tail_integral(h, terms_at(terms, reach, abs(T) - window), x[i, k], cos_phi, sin_phi)
+            gx, gy = tail_drift(h, terms_at(terms, reach, abs(T) - window), x[i, k], -side, cos_phi, sin_phi)
             rx, ry = rx + side * gx, ry + side * gy
         px, py = body_point_cs(scale * rx + cx0, scale * ry + cy0, cos_phi, sin_phi, offset)
         if line:  # Z = 0 past the cut

@@ -15,7 +15,7 @@ NumPy engine integrates with :mod:`hydrosleigh.sleigh.quadrature` (one solution 
 :mod:`hydrosleigh.sleigh.single_path`, only the samples inside ``|T| <= T_CUT``), the numba engine with the
 compiled :func:`hydrosleigh.kernels.samples.grid_states` on equally spaced grids, which integrates only
 ``|T| <= T0`` (3 for ordinary constants) and takes the drift of C beyond from the series of
-:mod:`hydrosleigh.kernels.tail`. :func:`exact_fields` adds the momenta and the multiplier of the blade in
+:mod:`hydrosleigh.kernels.drift_series`. :func:`exact_fields` adds the momenta and the multiplier of the blade in
 closed form (:mod:`hydrosleigh.kernels.reaction`). Position errors are ~1e-14 of the limit radius across
 the transition against an mpmath reference (``benchmarks/bench_trajectory.py``), 3e-13 at ``|t| = 1000``
 (where an ulp of ``phi`` is that much).
