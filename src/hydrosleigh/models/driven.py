@@ -39,7 +39,7 @@ from ..sleigh.planar_inertia import PlanarInertia
 from .laws import TimeLaw, as_time_law
 from .rotor import DrivenRun, DrivenSystem, Rotor
 
-__all__ = ["DrivenSleigh", "integrate_reduced"]
+__all__ = ["DrivenSleigh", "integrate_reduced", "period_means"]
 
 _MEAN_KEYS = ("omega", "v1", "omega2", "omega_v1", "v1_2", "u", "u_omega", "f_omega", "f_1", "f_power")
 
@@ -210,10 +210,8 @@ class DrivenSleigh:
         """Averages over ``[t0, t0 + period]`` along the orbit from ``(omega0, v10)``, by quadrature with the
         motion: ``omega, v1, omega2, omega_v1, v1_2, u, u_omega, f_omega, f_1, f_power`` and the end state
         ``end`` (the start again on a periodic orbit)."""
-        period = finite_float(period, "period", positive=True)
 
-        def rhs(time, y):
-            omega, v1 = y[0], y[1]
+        def rhs(time, omega, v1):
             u = float(self.input(time))
             f_omega, f_1 = (float(f) for f in self.body_forces(time, omega, v1))
             I = self.inertia
@@ -221,15 +219,7 @@ class DrivenSleigh:
             return [d[0], d[1], omega, v1, omega * omega, omega * v1, v1 * v1, u, u * omega, f_omega, f_1,
                     f_omega * omega + f_1 * v1]
 
-        y0 = np.zeros(2 + len(_MEAN_KEYS))
-        y0[:2] = omega0, v10
-        sol = scipy.integrate.solve_ivp(rhs, (t0, t0 + period), y0, method="DOP853", rtol=rtol, atol=atol)
-        if sol.status != 0:
-            raise HydrosleighError(f"integration failed: {sol.message}")
-        end = sol.y[:, -1]
-        means = {key: float(value) / period for key, value in zip(_MEAN_KEYS, end[2:], strict=True)}
-        means["end"] = (float(end[0]), float(end[1]))
-        return means
+        return period_means(rhs, _MEAN_KEYS, omega0, v10, period, t0, rtol, atol)
 
     def balance_laws(self, means: dict) -> dict:
         """The residuals of the exact balance laws on a periodic orbit (:func:`~hydrosleigh.kernels.drive.
@@ -251,3 +241,27 @@ def integrate_reduced(model, omega0, v10, t, t0: float = 0.0, rtol: float = 1e-1
     if sol.status != 0:
         raise HydrosleighError(f"integration failed: {sol.message}")
     return sol.y[0], sol.y[1]
+
+
+def period_means(rhs, keys, omega0, v10, period, t0: float = 0.0, rtol: float = 1e-12, atol: float = 1e-14) -> dict:
+    """Averages over ``[t0, t0 + period]`` of integrands along the orbit from ``(omega0, v10)`` at ``t0``.
+
+    .. math:: \\langle g_k\\rangle = \\frac1T\\int_{t_0}^{t_0 + T} g_k(t, \\omega, v_1)\\,\\mathrm dt,
+
+    integrated with the motion (DOP853): ``rhs(time, omega, v1)`` returns ``omega', v1'`` followed by one
+    integrand per name of ``keys``. Returns ``{key: mean}`` and ``end``, the state at ``t0 + period``.
+    """
+    period = finite_float(period, "period", positive=True)
+
+    def augmented(time, y):
+        return rhs(time, y[0], y[1])
+
+    y0 = np.zeros(2 + len(keys))
+    y0[:2] = omega0, v10
+    sol = scipy.integrate.solve_ivp(augmented, (t0, t0 + period), y0, method="DOP853", rtol=rtol, atol=atol)
+    if sol.status != 0:
+        raise HydrosleighError(f"integration failed: {sol.message}")
+    end = sol.y[:, -1]
+    means = {key: float(value) / period for key, value in zip(keys, end[2:], strict=True)}
+    means["end"] = (float(end[0]), float(end[1]))
+    return means

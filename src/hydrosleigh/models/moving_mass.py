@@ -24,10 +24,10 @@ References
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
+from typing import ClassVar
 
 import numpy as np
 
-from .. import _scipy as scipy  # scipy.integrate on first use
 from .._types import make_trajectory
 from .._validate import finite_float, time_grid
 from ..errors import HydrosleighError
@@ -35,9 +35,9 @@ from ..forces import total_force
 from ..kernels import moving_mass as kmm
 from ..lie import se2
 from ..sleigh.planar_inertia import PlanarInertia
-from .driven import DrivenSleigh, integrate_reduced
+from .driven import DrivenSleigh, integrate_reduced, period_means
+from .energy import EnergyAccount, integrate_with_account
 from .laws import TimeLaw, as_time_law
-from .rotor import _solve, energy_balance_error
 
 __all__ = ["MovingMassSleigh", "MassRun"]
 
@@ -52,25 +52,17 @@ def _path_law(value, name: str, period) -> TimeLaw:
     return law
 
 
-@dataclass(frozen=True, eq=False)
-class MassRun:
-    """A motion driven by the moving mass, with the energy account (see :class:`DrivenRun
-    <hydrosleigh.models.rotor.DrivenRun>`): ``force`` is the actuator's force on the mass (body components,
-    ``(N, 2)``), ``input_power = F . r'``, ``work`` its integral from ``t = 0``, ``dissipated`` the energy
-    taken by the losses; ``energy_balance_residual = H(t) - H(0) - work + dissipated``."""
+@dataclass(frozen=True, eq=False, kw_only=True)
+class MassRun(EnergyAccount):
+    """A motion driven by the moving mass, with the energy account
+    (:class:`~hydrosleigh.models.energy.EnergyAccount`): ``mass_position`` is the mass's body-frame position
+    ``(X, Y)`` and ``force`` the actuator's force on the mass (body components), both ``(N, 2)``;
+    ``input_power = F . r'``, ``work`` its integral from ``t = 0``, ``dissipated`` the energy taken by the
+    losses; ``energy_balance_residual = H(t) - H(0) - work + dissipated``."""
 
-    trajectory: object
     mass_position: np.ndarray
     force: np.ndarray
-    input_power: np.ndarray
-    loss_power: np.ndarray
-    work: np.ndarray
-    dissipated: np.ndarray
-    energy_balance_residual: np.ndarray
-
-    @property
-    def max_energy_balance_error(self) -> float:
-        return energy_balance_error(self.trajectory.energy, self.work, self.dissipated, self.energy_balance_residual)
+    _sampled: ClassVar[tuple[str, ...]] = ("mass_position", "force")
 
 
 @dataclass(frozen=True, eq=False)
@@ -202,16 +194,16 @@ class MovingMassSleigh:
             raise HydrosleighError("rotor_rate0: a moving-mass drive has no rotor")
         t = time_grid(t)
         y_start = np.array([finite_float(omega0, "omega0"), finite_float(v10, "v10"), finite_float(phi0, "phi0"),
-                            finite_float(x0, "x0"), finite_float(y0, "y0"), 0.0, 0.0])
+                            finite_float(x0, "x0"), finite_float(y0, "y0")])
 
         def rhs(time, y):
             d_omega, d_v1, _, _, power, loss = self._step(time, y[0], y[1])
             rec = se2.reconstruction_rhs(y[2:5], np.array([y[0], y[1], 0.0]))
-            return [float(d_omega), float(d_v1), *rec, float(power), -float(loss)]
+            return [float(d_omega), float(d_v1), *rec], float(power), -float(loss)
 
-        omega, v1, phi, x, y, work, dissipated = _solve(rhs, y_start, t, "DOP853", rtol, atol).T
+        states, work, dissipated = integrate_with_account(rhs, y_start, t, "DOP853", rtol, atol)
         energy0 = float(self.energy(0.0, y_start[0], y_start[1]))
-        return self._run(t, omega, v1, phi, x, y, work, dissipated, energy0, balance_tolerance)
+        return self._run(t, *states.T, work, dissipated, energy0, balance_tolerance)
 
     def _run(self, t, omega, v1, phi, x, y, work, dissipated, energy0, balance_tolerance) -> MassRun:
         kin = self._kinematics(t)
@@ -224,32 +216,21 @@ class MovingMassSleigh:
         trajectory = make_trajectory(t=t, xi=xi, mu=np.stack([k, p1, p2], axis=-1), multipliers=multiplier[:, None],
                                      orientation=phi, position=np.stack([x, y], axis=-1), energy=energy,
                                      constraint_residual=np.zeros_like(t), method="DOP853 (reduced)")
-        run = MassRun(trajectory, np.stack(kin[:2], axis=-1), force, power, -(f_omega * omega + f_1 * v1), work,
-                      dissipated, energy - energy0 - work + dissipated)
-        if balance_tolerance is not None and run.max_energy_balance_error > balance_tolerance:
-            raise HydrosleighError(f"energy balance fails by {run.max_energy_balance_error:.3g} (relative), more "
-                                   f"than balance_tolerance = {balance_tolerance:g}: tighten rtol/atol")
+        run = MassRun(trajectory=trajectory, initial_energy=energy0, input_power=power,
+                      loss_power=-(f_omega * omega + f_1 * v1), work=work, dissipated=dissipated,
+                      mass_position=np.stack(kin[:2], axis=-1), force=force)
+        run.check_balance(balance_tolerance)
         return run
 
     # -- periodic orbits --------------------------------------------------------------------------------
     def orbit_means(self, omega0, v10, period, t0: float = 0.0, rtol: float = 1e-12, atol: float = 1e-14) -> dict:
         """Averages over one period from ``(omega0, v10)``: ``omega``, ``v1``, ``input_power`` (``<F . r'>``),
         ``loss_power`` (``<f . xi>``), ``end`` (the end state)."""
-        period = finite_float(period, "period", positive=True)
+        def rhs(time, omega, v1):
+            d_omega, d_v1, _, _, power, loss = self._step(time, omega, v1)
+            return [float(d_omega), float(d_v1), omega, v1, float(power), float(loss)]
 
-        def rhs(time, y):
-            d_omega, d_v1, _, _, power, loss = self._step(time, y[0], y[1])
-            return [float(d_omega), float(d_v1), y[0], y[1], float(power), float(loss)]
-
-        sol = scipy.integrate.solve_ivp(rhs, (t0, t0 + period), [omega0, v10, 0, 0, 0, 0], method="DOP853",
-                                        rtol=rtol, atol=atol)
-        if sol.status != 0:
-            raise HydrosleighError(f"integration failed: {sol.message}")
-        end = sol.y[:, -1]
-        means = dict(zip(("omega", "v1", "input_power", "loss_power"), (float(v) / period for v in end[2:]),
-                         strict=True))
-        means["end"] = (float(end[0]), float(end[1]))
-        return means
+        return period_means(rhs, ("omega", "v1", "input_power", "loss_power"), omega0, v10, period, t0, rtol, atol)
 
     def balance_laws(self, means: dict) -> dict:
         """On a periodic orbit the energy returns, so ``<F . r'> + <f . xi> = 0`` (key ``power``)."""

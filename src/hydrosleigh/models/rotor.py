@@ -37,16 +37,17 @@ References
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import ClassVar
 
 import numpy as np
 
-from .. import _scipy as scipy  # scipy.integrate on first use
-from .._types import Trajectory, make_trajectory
+from .._types import make_trajectory
 from .._validate import finite_float, finite_vector, symmetric_positive_definite, time_grid
 from ..eps import EPSSystem
 from ..errors import HydrosleighError
 from ..forces import LinearDamping, total_force
 from ..lie.state import StateLayout
+from .energy import EnergyAccount, energy_balance_error, integrate_with_account
 from .laws import TimeLaw, as_time_law
 
 __all__ = ["Rotor", "DrivenSystem", "DrivenRun", "energy_balance_error"]
@@ -88,36 +89,22 @@ class Rotor:
         return np.zeros(np.shape(t)) if self.torque is None else self.torque(t)
 
 
-@dataclass(frozen=True, eq=False)
-class DrivenRun:
-    """A driven motion: the body's :class:`~hydrosleigh._types.Trajectory` and the energy account.
+@dataclass(frozen=True, eq=False, kw_only=True)
+class DrivenRun(EnergyAccount):
+    """A driven motion: the body's :class:`~hydrosleigh._types.Trajectory` and the energy account
+    (:class:`~hydrosleigh.models.energy.EnergyAccount`), with the rotor's samples.
 
     ``work`` is the work done by the inputs (rotor motor and external forces), ``dissipated`` the energy
     taken by the losses (:class:`~hydrosleigh.forces.LinearDamping`), both from ``t = 0``;
     ``energy_balance_residual`` is ``H(t) - H(0) - work + dissipated`` (zero for the exact motion).
+    ``rotor_momentum`` is the rotor's absolute axial momentum ``sigma``, ``rotor_rate`` its rate relative to
+    the body and ``rotor_torque`` the motor torque.
     """
 
-    trajectory: Trajectory
     rotor_momentum: np.ndarray
     rotor_rate: np.ndarray
     rotor_torque: np.ndarray
-    input_power: np.ndarray
-    loss_power: np.ndarray
-    work: np.ndarray
-    dissipated: np.ndarray
-    energy_balance_residual: np.ndarray
-
-    @property
-    def max_energy_balance_error(self) -> float:
-        """Largest ``|residual|`` relative to the energy scale (energies, work, losses)."""
-        return energy_balance_error(self.trajectory.energy, self.work, self.dissipated, self.energy_balance_residual)
-
-
-def energy_balance_error(energy, work, dissipated, residual) -> float:
-    """``max |residual|`` relative to the energy scale (the largest energy, work or dissipated energy)."""
-    scale = max(float(np.max(np.abs(energy))), float(np.max(np.abs(work))), float(np.max(dissipated)),
-                np.finfo(np.float64).tiny)
-    return float(np.max(np.abs(residual)) / scale)
+    _sampled: ClassVar[tuple[str, ...]] = ("rotor_momentum", "rotor_rate", "rotor_torque")
 
 
 @dataclass(frozen=True, eq=False)
@@ -232,48 +219,27 @@ class DrivenSystem:
             orientation0 = np.eye(3) if orientation0 is None else np.asarray(orientation0, dtype=np.float64)
         position0 = (np.zeros(2 if layout.planar else 3) if position0 is None
                      else finite_vector(position0, "position0", 2 if layout.planar else 3))
-        size = layout.size  # the state: the layout's (mu, orientation, position), then sigma, work, dissipated
-        y0 = np.concatenate([layout.pack(mu0, orientation0, position0), [sigma0, 0.0, 0.0]])
+        size = layout.size  # the state: the layout's (mu, orientation, position), then sigma
+        y0 = np.concatenate([layout.pack(mu0, orientation0, position0), [sigma0]])
 
         def rhs(time, y):
             state = self.evaluate(time, y[:n], y[size])
             dsigma = state["dsigma"] if state["dsigma"] is not None else 0.0
-            return np.concatenate([layout.rhs(y[:size], state["dmu"], state["xi"]),
-                                   [dsigma, state["input_power"], state["loss_power"]]])
+            return (np.concatenate([layout.rhs(y[:size], state["dmu"], state["xi"]), [dsigma]]),
+                    state["input_power"], state["loss_power"])
 
-        states = _solve(rhs, y0, t, method, rtol, atol)
+        states, work, dissipated = integrate_with_account(rhs, y0, t, method, rtol, atol)
         mu, orientation, position = layout.unpack(states[:, :size])
         state = self.evaluate(t, mu, states[:, size])
-        work, dissipated = states[:, size + 1], states[:, size + 2]
         trajectory = make_trajectory(
             t=t, xi=state["xi"], mu=mu, multipliers=state["multipliers"], orientation=orientation,
             position=position, energy=state["energy"], constraint_residual=self.system.constraint_residual(state["xi"]),
             method=method,
         )
-        energy0 = float(self.evaluate(0.0, mu0, sigma0)["energy"])
-        run = DrivenRun(trajectory, state["sigma"], state["rotor_rate"], state["torque"], state["input_power"],
-                        state["loss_power"], work, dissipated, state["energy"] - energy0 - work + dissipated)
-        if balance_tolerance is not None and run.max_energy_balance_error > balance_tolerance:
-            raise HydrosleighError(
-                f"energy balance fails by {run.max_energy_balance_error:.3g} (relative), more than "
-                f"balance_tolerance = {balance_tolerance:g}: tighten rtol/atol or shorten the time grid"
-            )
+        run = DrivenRun(trajectory=trajectory, initial_energy=float(self.evaluate(0.0, mu0, sigma0)["energy"]),
+                        input_power=state["input_power"], loss_power=state["loss_power"], work=work,
+                        dissipated=dissipated, rotor_momentum=state["sigma"], rotor_rate=state["rotor_rate"],
+                        rotor_torque=state["torque"])
+        run.check_balance(balance_tolerance)
         return run
 
-
-def _solve(rhs, y0, t, method, rtol, atol) -> np.ndarray:
-    """States at the grid ``t`` from ``y0`` at ``t = 0``, integrating forwards and backwards."""
-    parts = []
-    for targets in (t[t < 0.0][::-1], t[t >= 0.0]):
-        if targets.size == 0:
-            parts.append(np.empty((0, y0.size)))
-            continue
-        if targets[-1] == 0.0:
-            parts.append(np.repeat(y0[None, :], targets.size, axis=0))
-            continue
-        solution = scipy.integrate.solve_ivp(rhs, (0.0, float(targets[-1])), y0, method=method, t_eval=targets,
-                                             rtol=rtol, atol=atol)
-        if solution.status != 0:
-            raise HydrosleighError(f"integration failed: {solution.message}")
-        parts.append(solution.y.T)
-    return np.concatenate([parts[0][::-1], parts[1]])
