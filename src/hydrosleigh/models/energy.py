@@ -10,8 +10,14 @@ from ``t = 0``,
           D(t) = \\int_0^t P_{\\mathrm{loss}}\\,\\mathrm ds, \\qquad
           r(t) = H(t) - H(0) - W(t) + D(t),
 
-and the residual ``r`` of the balance vanishes for the exact motion: its size measures the integration
+and the residual ``r`` of the balance vanishes for the exact motion (the energy theorem of the forced EPS
+equations, eq. (10) of [1], derived for each drive in its module): its size measures the integration
 error. :class:`EnergyAccount` is the record of these samples, the base of the runs of both drives.
+
+References
+----------
+.. [1] Yu. N. Fedorov and L. C. Garcia-Naranjo, "The hydrodynamic Chaplygin sleigh",
+   J. Phys. A: Math. Theor. 43 (2010) 434013, arXiv:1004.4484.
 """
 
 from __future__ import annotations
