@@ -98,9 +98,13 @@ def finite_vector(value, name: str, length: int | None = None) -> np.ndarray:
 def time_grid(value, name: str = "t") -> np.ndarray:
     """A strictly increasing, finite, non-empty 1-D time grid of at most ``MAX_MAGNITUDE`` in magnitude,
     whose nonzero times and steps are normal floats (a subnormal step has no usable relative precision)."""
-    t = np.atleast_1d(real_array(value, name))
+    t = real_array(value, name)
+    if t.ndim == 0:
+        t = t.reshape(1)
     if t.ndim != 1 or t.size == 0:
         raise HydrosleighError(f"{name} must be a non-empty 1-D array of times")
+    if _ordinary_grid(t):
+        return t
     magnitude = np.abs(t)
     largest = float(magnitude.max())  # NaN if any is NaN: one pass for finiteness and size
     if not largest <= MAX_MAGNITUDE:
@@ -114,6 +118,24 @@ def time_grid(value, name: str = "t") -> np.ndarray:
         raise HydrosleighError(f"{name}: times and time steps must be 0 or at least {_TINY:.3g} in magnitude "
                                "(subnormal numbers)")
     return t
+
+
+def _ordinary_grid(t: np.ndarray) -> bool:
+    """Whether the non-empty 1-D ``t`` passes every check of :func:`time_grid`, from one pass over its steps
+    (``False`` sends it through the checks that name what is wrong).
+
+    Steps of at least ``_TINY`` (a NaN step fails the comparison) make ``t`` strictly increasing, so its
+    largest magnitude is at an end (finite ends bound it) and its nonzero times nearest to 0 are the ones on
+    either side of 0."""
+    first, last = float(t[0]), float(t[-1])
+    if not (abs(first) <= MAX_MAGNITUDE and abs(last) <= MAX_MAGNITUDE):
+        return False
+    if t.size > 1 and not float(np.subtract(t[1:], t[:-1]).min()) >= _TINY:
+        return False
+    if first >= _TINY or last <= -_TINY:
+        return True
+    k = int(t.searchsorted(0.0))  # t[k - 1] < 0 <= t[k]
+    return not any(s != 0.0 and abs(s) < _TINY for s in t[max(k - 1, 0):k + 2].tolist())
 
 
 def symmetric_positive_definite(matrix, name: str, size: int, *, rtol: float = 1e-10) -> np.ndarray:

@@ -146,7 +146,12 @@ def explicit_solution(inertia: PlanarInertia, omega0: float, v10: float, phi0: f
     energy = float(H) * n.scale
     if not (math.isfinite(energy) and math.isfinite(A)):
         raise HydrosleighError(f"omega0, v10: the energy of ({omega0:g}, {v10:g}) overflows float64")
-    constants = dict(alpha=None, beta=None, c1=None, c2=None) if E == 0.0 else dict(
-        alpha=float(alpha), beta=float(beta), c1=float(c1), c2=float(c2))
-    return ExplicitSolution(inertia=inertia, omega0=omega0, v10=v10, phi0=phi0, regime=Regime.from_code(code),
-                            A=float(A), sigma=int(sigma), tau0=float(tau0), energy=energy, **constants)
+    if E == 0.0:
+        alpha = beta = c1 = c2 = None
+    else:
+        alpha, beta, c1, c2 = float(alpha), float(beta), float(c1), float(c2)
+    solution = object.__new__(ExplicitSolution)  # the frozen __init__'s fields, set at once (no validation to skip)
+    solution.__dict__.update(inertia=inertia, omega0=omega0, v10=v10, phi0=phi0, regime=Regime.from_code(code),
+                             A=float(A), sigma=int(sigma), tau0=float(tau0), energy=energy, alpha=alpha, beta=beta,
+                             c1=c1, c2=c2)
+    return solution

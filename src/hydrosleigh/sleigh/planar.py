@@ -196,13 +196,14 @@ class PlanarSleigh(SleighFields):
             raise HydrosleighError(f"method must be 'exact' or 'numeric', got {method!r}")
         if options:
             raise HydrosleighError(f"unknown options for method='exact': {', '.join(sorted(options))}")
-        constants = self._circulation_constants()
-        if constants[-1] == 0.0 and self.kappa == 0.0:  # closed forms throughout, eq. (14)'s multiplier included
+        if self.kappa == 0.0:  # closed forms throughout, eq. (14)'s multiplier included
             sol = self.solution(omega0, v10, phi0)
             xi, mu, multipliers, phi, position = exact_fields(sol, t, x0, y0, engine)
+            energy = np.empty(t.size)
+            energy.fill(sol.energy)
             return PlanarTrajectory(t=t, xi=xi, mu=mu, multipliers=multipliers, orientation=phi, position=position,
-                                    energy=np.full(t.shape, sol.energy), constraint_residual=np.zeros((t.size, 1)),
-                                    method="exact")
+                                    energy=energy, constraint_residual=np.zeros((t.size, 1)), method="exact")
+        constants = self._circulation_constants()
         # circulation: the multiplier includes the gyroscopic force (the generic EPS engine)
         if constants[-1] != 0.0:  # kappa c1 != 0: the motion with circulation
             omega0, v10, phi0 = finite_float(omega0, "omega0"), finite_float(v10, "v10"), finite_float(phi0, "phi0")

@@ -10,6 +10,7 @@ References
 from __future__ import annotations
 
 import enum
+import operator
 from dataclasses import dataclass, fields
 
 import numpy as np
@@ -88,8 +89,7 @@ class SolutionArrays:
         """The record whose fields are the rows of a ``(13, n)`` float64 C-contiguous array, in declaration
         order (no conversions: the internal fast path of the single-case API)."""
         record = object.__new__(cls)
-        for name, row in zip(_NAMES, rows, strict=True):
-            object.__setattr__(record, name, row)
+        record.__dict__.update(zip(_NAMES, rows, strict=True))  # what the frozen __init__ would set, field by field
         return record
 
     def __len__(self) -> int:
@@ -97,7 +97,7 @@ class SolutionArrays:
 
     def arrays(self) -> tuple[np.ndarray, ...]:
         """The fields in declaration order (the order the compiled kernels take them in)."""
-        return tuple(getattr(self, name) for name in _NAMES)
+        return _FIELDS_IN_ORDER(self)
 
     def take(self, rows) -> SolutionArrays:
         """The solutions at ``rows`` (an index array or a slice)."""
@@ -105,3 +105,4 @@ class SolutionArrays:
 
 
 _NAMES = tuple(f.name for f in fields(SolutionArrays))
+_FIELDS_IN_ORDER = operator.attrgetter(*_NAMES)

@@ -260,14 +260,16 @@ def exact_fields(sol, t, x0: float = 0.0, y0: float = 0.0, engine: str = "auto")
         momenta[:, 3] = kr.blade_reaction(*physical[1:3], 1.0, 0.0, physical[3], sol.omega0, sol.v10, 0.0, 0.0)
         return xi, momenta[:, :3], momenta[:, 3:], phi, position
     record = sol.arrays(x0, y0)
+    if engine == "numba" and compiled(ksm.equally_spaced)(t):  # straight into the arrays returned
+        phi = np.empty(m)
+        state = [xi[:, 0][None], xi[:, 1][None], phi[None], position[:, 0][None], position[:, 1][None]]
+        compiled(ksm.grid_states)(*record.arrays(), t, q.NODES, q.WEIGHTS, q.ANTIDERIVATIVE_T, *state,
+                                  np.array([physical]), momenta.T[None])
+        if near_classical(sol.beta, sol.c2, n.Z, n.L1):  # the compiled loop needs no errstate, the NumPy fix does
+            with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+                _near_classical_fix(record, t, state)
+        return xi, momenta[:, :3], momenta[:, 3:], phi, position
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        if engine == "numba" and compiled(ksm.equally_spaced)(t):  # straight into the arrays returned
-            phi = np.empty(m)
-            state = [xi[:, 0][None], xi[:, 1][None], phi[None], position[:, 0][None], position[:, 1][None]]
-            compiled(ksm.grid_states)(*record.arrays(), t, q.NODES, q.WEIGHTS, q.ANTIDERIVATIVE_T, *state,
-                                      np.array([physical]), momenta.T[None])
-            _near_classical_fix(record, t, state)
-            return xi, momenta[:, :3], momenta[:, 3:], phi, position
         if single_path.applicable(record, t):
             state, reaction = single_path.single_states(record, t, physical)
         else:
