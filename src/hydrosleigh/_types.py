@@ -32,6 +32,14 @@ class _Samples:
     constraint_residual: np.ndarray
     method: str
 
+    @classmethod
+    def _of_fields(cls, **fields_):
+        """The result holding ``fields_``, which must name every field: what the generated ``__init__`` makes
+        (it converts and checks nothing either), without its ``object.__setattr__`` per field (internal)."""
+        result = object.__new__(cls)
+        result.__dict__.update(fields_)
+        return result
+
     @property
     def max_constraint_residual(self) -> float:
         return float(np.max(np.abs(self.constraint_residual))) if self.constraint_residual.size else 0.0

@@ -201,8 +201,9 @@ class PlanarSleigh(SleighFields):
             xi, mu, multipliers, phi, position = exact_fields(sol, t, x0, y0, engine)
             energy = np.empty(t.size)
             energy.fill(sol.energy)
-            return PlanarTrajectory(t=t, xi=xi, mu=mu, multipliers=multipliers, orientation=phi, position=position,
-                                    energy=energy, constraint_residual=np.zeros((t.size, 1)), method="exact")
+            return PlanarTrajectory._of_fields(t=t, xi=xi, mu=mu, multipliers=multipliers, orientation=phi,
+                                               position=position, energy=energy,
+                                               constraint_residual=np.zeros((t.size, 1)), method="exact")
         constants = self._circulation_constants()
         # circulation: the multiplier includes the gyroscopic force (the generic EPS engine)
         if constants[-1] != 0.0:  # kappa c1 != 0: the motion with circulation

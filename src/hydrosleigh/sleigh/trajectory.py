@@ -260,7 +260,8 @@ def exact_fields(sol, t, x0: float = 0.0, y0: float = 0.0, engine: str = "auto")
         momenta[:, 3] = kr.blade_reaction(*physical[1:3], 1.0, 0.0, physical[3], sol.omega0, sol.v10, 0.0, 0.0)
         return xi, momenta[:, :3], momenta[:, 3:], phi, position
     record = sol.arrays(x0, y0)
-    if engine == "numba" and compiled(ksm.equally_spaced)(t):  # straight into the arrays returned
+    spaced = engine != "numba" or compiled(ksm.equally_spaced)(t)  # the NumPy engine's grid check is its own
+    if engine == "numba" and spaced:  # straight into the arrays returned
         phi = np.empty(m)
         state = [xi[:, 0][None], xi[:, 1][None], phi[None], position[:, 0][None], position[:, 1][None]]
         compiled(ksm.grid_states)(*record.arrays(), t, q.NODES, q.WEIGHTS, q.ANTIDERIVATIVE_T, *state,
@@ -270,11 +271,12 @@ def exact_fields(sol, t, x0: float = 0.0, y0: float = 0.0, engine: str = "auto")
                 _near_classical_fix(record, t, state)
         return xi, momenta[:, :3], momenta[:, 3:], phi, position
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        if single_path.applicable(record, t):
+        if spaced and single_path.applicable(record, t):
             state, reaction = single_path.single_states(record, t, physical)
         else:
             state, reaction = _states(record, t, "numpy"), _numpy_reaction(record, t, physical)
-        _near_classical_fix(record, t, state)
+        if near_classical(sol.beta, sol.c2, n.Z, n.L1):
+            _near_classical_fix(record, t, state)
     xi[:, 0], xi[:, 1], phi = state[0][0], state[1][0], state[2][0]
     position[:, 0], position[:, 1] = state[3][0], state[4][0]
     for k in range(4):
