@@ -1,0 +1,69 @@
+"""Issue 9's rows, timed in whatever source tree is on ``PYTHONPATH`` (run by ``compare_revisions.py``).
+
+Only API that every revision since round 1 has is used; the helpers of ``_common.py`` (this tree's) import
+``hydrosleigh`` from the tree under test. Prints one JSON object: seconds per row (medians),
+and the solve_ivp DOP853 baseline of the exact-trajectory rows measured in the same process.
+"""
+
+from __future__ import annotations
+
+import json
+import statistics
+import sys
+import time
+
+import numpy as np
+from _common import random_designs, solve_planar
+
+OMEGA0, V10 = 0.3, -1.0
+
+
+def median_time(function, rounds: int, budget: float = 4.0) -> float:
+    function()
+    times, start = [], time.perf_counter()
+    while len(times) < rounds and (len(times) < 3 or time.perf_counter() - start < budget):
+        begin = time.perf_counter()
+        function()
+        times.append(time.perf_counter() - begin)
+    return statistics.median(times)
+
+
+def main(which: list[str]) -> dict:
+    from hydrosleigh import PlanarSleigh, batch
+    from hydrosleigh.scenario import load_scenario
+    from hydrosleigh.sleigh.explicit import explicit_solution
+    from hydrosleigh.sleigh.trajectory import exact_state
+
+    inertia = load_scenario(None).inertia
+    sleigh = PlanarSleigh(inertia)
+    t = np.linspace(-40.0, 40.0, 1001)
+    exact_state(explicit_solution(inertia, OMEGA0, V10), np.linspace(-1.0, 1.0, 11), engine="numba")
+    out: dict[str, float] = {}
+    if "single" in which:
+        out["DOP853, 1001 samples (baseline)"] = median_time(lambda: solve_planar(inertia, OMEGA0, V10, t), 5)
+        for engine in ("numpy", "numba"):
+            out[f"exact_state(engine={engine!r}), 1001 samples"] = median_time(
+                lambda e=engine: exact_state(explicit_solution(inertia, OMEGA0, V10), t, engine=e), 300)
+        out["PlanarSleigh.trajectory (default engine), 1001 samples"] = median_time(
+            lambda: sleigh.trajectory(OMEGA0, V10, t), 300)
+    if "batch" in which:
+        n = 3000
+        tensors, rng = random_designs(n, seed=1), np.random.default_rng(2)
+        omega0, v10 = rng.uniform(-1.0, 1.0, n), rng.uniform(-2.0, 2.0, n)
+        grid = np.linspace(-20.0, 20.0, 201)
+        batch.trajectories(tensors[:10], omega0[:10], v10[:10], grid, engine="numba")
+        for engine in ("numpy", "numba"):
+            out[f"batch.trajectories(engine={engine!r}), per case of 201 samples"] = median_time(
+                lambda e=engine: batch.trajectories(tensors, omega0, v10, grid, engine=e), 5) / n
+    if "asymptotics" in which:
+        n = 1_000_000
+        tensors = random_designs(n, seed=3)
+        batch.asymptotics(tensors[:10], engine="numba")
+        for engine in ("numpy", "numba"):
+            out[f"batch.asymptotics(engine={engine!r}), 1e6 records"] = median_time(
+                lambda e=engine: batch.asymptotics(tensors, engine=e), 5)
+    return out
+
+
+if __name__ == "__main__":
+    print(json.dumps(main(sys.argv[1:] or ["single", "batch", "asymptotics"])))
