@@ -160,3 +160,18 @@ def test_bad_moving_mass_sleighs_are_refused():
         MovingMassSleigh(HYDRO, 1.0, ("0.1", lambda t: t))
     with pytest.raises(HydrosleighError, match="damping"):
         MovingMassSleigh(HYDRO, 1.0, PATH, damping=[-0.1, 0.2])
+
+
+def test_orbit_means_loss_power_is_the_runs_loss_power():
+    """One meaning of ``loss_power``: the period mean from ``orbit_means`` is the mean of a run's ``loss_power``
+    (the power the losses take, positive) over the same period, by an independent Simpson quadrature (1e-8)."""
+    from scipy.integrate import simpson
+
+    period = 2.0 * np.pi / 3.0
+    sleigh = MovingMassSleigh(CLASSICAL, 0.2, ("-0.3", "0.2*sin(3*t)"), period=period, damping=[0.1, 0.1])
+    t = np.linspace(0.0, period, 2001)
+    run = sleigh.trajectory(0.1, 0.4, t, rtol=1e-12, atol=1e-14)
+    means = sleigh.orbit_means(0.1, 0.4, period)
+    assert np.all(run.loss_power >= 0.0)
+    np.testing.assert_allclose(means["loss_power"], simpson(run.loss_power, x=t) / period, rtol=1e-8)
+    np.testing.assert_allclose(means["input_power"], simpson(run.input_power, x=t) / period, rtol=1e-8, atol=1e-12)

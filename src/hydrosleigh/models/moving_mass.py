@@ -225,16 +225,18 @@ class MovingMassSleigh:
     # -- periodic orbits --------------------------------------------------------------------------------
     def orbit_means(self, omega0, v10, period, t0: float = 0.0, rtol: float = 1e-12, atol: float = 1e-14) -> dict:
         """Averages over one period from ``(omega0, v10)``: ``omega``, ``v1``, ``input_power`` (``<F . r'>``),
-        ``loss_power`` (``<f . xi>``), ``end`` (the end state)."""
+        ``loss_power`` (``<-f . xi>``, the power the losses take, as :attr:`MassRun.loss_power`), ``end`` (the
+        end state)."""
         def rhs(time, omega, v1):
             d_omega, d_v1, _, _, power, loss = self._step(time, omega, v1)
-            return [float(d_omega), float(d_v1), omega, v1, float(power), float(loss)]
+            return [float(d_omega), float(d_v1), omega, v1, float(power), -float(loss)]
 
         return period_means(rhs, ("omega", "v1", "input_power", "loss_power"), omega0, v10, period, t0, rtol, atol)
 
     def balance_laws(self, means: dict) -> dict:
-        """On a periodic orbit the energy returns, so ``<F . r'> + <f . xi> = 0`` (key ``power``)."""
-        return {"power": means["input_power"] + means["loss_power"]}
+        """On a periodic orbit the energy returns, so ``<F . r'> - <-f . xi> = 0`` (key ``power``): the
+        actuator's mean power equals the mean losses."""
+        return {"power": means["input_power"] - means["loss_power"]}
 
 
 def _third_row(loads: DrivenSleigh, t, omega, v1):
