@@ -15,6 +15,7 @@ import pytest
 pytest.importorskip("numba", reason="numba (the [fast] extra) is not installed")
 
 from hydrosleigh import PlanarInertia, batch  # noqa: E402
+from hydrosleigh.kernels import drift_series as ds  # noqa: E402
 from hydrosleigh.kernels import limit_centres as klc  # noqa: E402
 from hydrosleigh.kernels import positions as kp  # noqa: E402
 from hydrosleigh.kernels import sleigh as ks  # noqa: E402
@@ -74,6 +75,7 @@ KERNELS = [
     (kp.c_integrand, ("s", "sc1", "alpha", "phi0")),
     (kp.integrand, ("s", "sc1", "alpha", "phi0", "line", "beta", "sc2")),
     (kp.window_span, ("s", "t", "tau0")),
+    (ds.z_of, ("e",)),
     (klc.limit_centre_points, ("A", "s", "sigma", "alpha", "beta", "c1", "c2", "Z", "L1", "D", "phi0", "x0", "y0")),
 ]
 
