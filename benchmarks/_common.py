@@ -25,8 +25,8 @@ def best_time(function, repeats: int = 5, budget: float = 2.0):
 
 
 def planar_rhs(inertia):
-    """The reduced equations (E:Working_Hydro_Sleigh_Equations) and the reconstruction
-    (E:Reconstruction_Equations_2D) on the 5-state ``(omega, v1, phi, x, y)``, in plain floats."""
+    """The reduced equations (eq. (16) of the reference paper) and the reconstruction
+    (eq. (17)) on the 5-state ``(omega, v1, phi, x, y)``, in plain floats."""
     J, L1, L2, M, Z, D = inertia.J, inertia.L1, inertia.L2, inertia.M, inertia.Z, inertia.D
     cos, sin = math.cos, math.sin
 

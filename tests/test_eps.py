@@ -79,8 +79,8 @@ def test_no_fluid_decouples():
 # -- the planar sleigh: EPS vs Lagrange-d'Alembert vs the paper ------------------------------------
 @pytest.mark.parametrize("seed", [0, 1, 2])
 def test_planar_eps_equals_lagrange_dalembert_and_paper(seed):
-    """omega', v1' from (a) the EPS field, (b) Lagrange-d'Alembert (sympy), (c) eq.
-    E:Working_Hydro_Sleigh_Equations agree to 1e-10 at random states."""
+    """omega', v1' from (a) the EPS field, (b) Lagrange-d'Alembert (sympy), (c)
+    eq. (16) of the reference paper agree to 1e-10 at random states."""
     rng = np.random.default_rng(seed)
     inertia = random_spd(rng, 3)
     J, L1, L2, M, Z = inertia[0, 0], inertia[0, 2], -inertia[0, 1], inertia[1, 1], inertia[1, 2]

@@ -42,7 +42,7 @@ def test_identities(module, vectors):
 
 
 def test_kirchhoff_components_se3():
-    """ad* reproduces eq. (E:Kirchhoff_1_3D): k' = k x w + p x V, p' = p x w."""
+    """ad* reproduces eq. (6) of the reference paper: k' = k x w + p x V, p' = p x w."""
     rng = np.random.default_rng(1)
     w, v, k, p = rng.normal(size=(4, 3))
     out = se3.ad_star(np.r_[w, v], np.r_[k, p])

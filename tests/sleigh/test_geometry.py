@@ -11,7 +11,7 @@ from hydro_testing import random_spd
 
 
 def test_rigid_body_tensor_of_the_paper():
-    """eq. (E:Inertia_Matrices_2D): [[I + m(a^2+b^2), -mb, ma], [-mb, m, 0], [ma, 0, m]] (exact)."""
+    """eq. (7) of the reference paper: [[I + m(a^2+b^2), -mb, ma], [-mb, m, 0], [ma, 0, m]] (exact)."""
     m, inertia, a, b = 3.0, 1.5, 0.5, 0.3
     expected = np.array([[inertia + m * (a * a + b * b), -m * b, m * a], [-m * b, m, 0], [m * a, 0, m]])
     assert np.allclose(planar_rigid_inertia(m, inertia, (a, b)), expected, atol=1e-15)
