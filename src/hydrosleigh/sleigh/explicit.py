@@ -38,16 +38,9 @@ TRANSITION, EQUILIBRIUM, ALL_EQUILIBRIA, REST = (Regime.TRANSITION, Regime.EQUIL
 ON_LINE_TOLERANCE = ks.ON_LINE_TOLERANCE
 
 
-def _constants(inertia: PlanarInertia):
-    """``D, E, alpha, beta, c1, c2`` of the normalised tensor (NaN constants where ``E = 0``)."""
-    n = inertia.normalised
-    with np.errstate(divide="ignore", invalid="ignore"):
-        return ks.solution_constants(n.J, n.L1, n.L2, n.M, n.Z)
-
-
 def solution_constants(inertia: PlanarInertia) -> dict[str, float] | None:
     """``alpha, beta, c1, c2`` of eq. (21) of [1]_; ``None`` when ``E = 0`` (``L1 = Z = 0``)."""
-    _D, E, *constants = _constants(inertia)
+    _D, E, *constants = inertia.normalised_constants
     if E == 0.0:
         return None
     return dict(zip(("alpha", "beta", "c1", "c2"), (float(c) for c in constants), strict=True))
@@ -126,7 +119,7 @@ class ExplicitSolution:
         """This transition as a batch of one (with the normalised ``Z, L1, D``)."""
         n = self.inertia.normalised
         values = np.array([self.A, self.tau0, self.sigma, self.alpha, self.beta, self.c1, self.c2, n.Z, n.L1,
-                           ks.reduced_determinant(n.J, n.L2, n.M), self.phi0, x0, y0], dtype=np.float64)
+                           self.inertia.normalised_constants[0], self.phi0, x0, y0], dtype=np.float64)
         return SolutionArrays.from_rows(values[:, None])
 
 
@@ -140,8 +133,8 @@ def explicit_solution(inertia: PlanarInertia, omega0: float, v10: float, phi0: f
         When the energy of ``(omega0, v10)`` overflows float64.
     """
     n = inertia.normalised
+    D, E, alpha, beta, c1, c2 = inertia.normalised_constants
     with np.errstate(divide="ignore", invalid="ignore"):
-        D, E, alpha, beta, c1, c2 = ks.solution_constants(n.J, n.L1, n.L2, n.M, n.Z)
         H, A, sigma, tau0, code = ks.explicit_constants(n.J, n.L1, n.L2, n.M, n.Z, D, E, omega0, v10)
     energy = float(H) * n.scale
     if not (math.isfinite(energy) and math.isfinite(A)):

@@ -84,5 +84,14 @@ class PlanarInertia:
         scale = float(ks.tensor_scale(max(self.J, self.M, self.N)))
         return Normalised(scale, *(v / scale for v in values))
 
+    @functools.cached_property
+    def normalised_constants(self) -> tuple:
+        """``D, E, alpha, beta, c1, c2`` of :attr:`normalised` (:func:`~hydrosleigh.kernels.sleigh.solution_constants`,
+        eq. (21) of [1]_; NaN constants where ``E = 0``), computed once: every explicit solution of this tensor
+        starts from them."""
+        n = self.normalised
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return ks.solution_constants(n.J, n.L1, n.L2, n.M, n.Z)
+
     def as_dict(self) -> dict[str, float]:
         return {name: getattr(self, name) for name in _FIELDS}

@@ -251,7 +251,7 @@ def exact_fields(sol, t, x0: float = 0.0, y0: float = 0.0, engine: str = "auto")
     engine = select_engine(engine, t.size)
     m = t.size
     inertia, n = sol.inertia, sol.inertia.normalised
-    physical = (inertia.J, inertia.L2, inertia.M, math.sqrt(ks.reduced_determinant(n.J, n.L2, n.M)) * n.scale)
+    physical = (inertia.J, inertia.L2, inertia.M, math.sqrt(inertia.normalised_constants[0]) * n.scale)
     xi, position, momenta = np.zeros((m, 3)), np.empty((m, 2)), np.empty((m, 4))
     if sol.regime != Regime.TRANSITION:
         phi, position[:, 0], position[:, 1] = ks.uniform_motion(sol.omega0, sol.v10, t, sol.phi0, x0, y0)
