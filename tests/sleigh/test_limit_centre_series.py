@@ -117,3 +117,24 @@ def test_limit_centres_against_the_eps_engine():
     c = np.stack([run.x - offset * np.sin(run.phi), run.y + offset * np.cos(run.phi)], axis=1)
     centres = np.array(sleigh.asymptotics(0.7, -0.4, 0.2, 1.0, -2.0).limit_centers)
     assert np.allclose(centres, c[[0, -1]], atol=1e-8 * max(1.0, abs(offset)))
+
+
+@pytest.mark.parametrize("c, alpha, phi0, tau0", [
+    (0.87, -1.6, 0.3, 0.8), (0.0, 0.0, 0.0, 0.0), (3.0, 4.0, 0.2, -0.4), (-1.9, 2.9, 1.0, -1.2), (0.5, 1e-9, 0.1, 5.0),
+    (2.0, 0.0, -0.7, 12.0)])  # the last: 1/Gamma(0), no drift at all
+def test_whole_line_drift_against_the_beta_integral(c, alpha, phi0, tau0):
+    """C(+inf) - C(-inf) in units of scale, phase included, against a closed form independent of the series: with
+    theta = gd s, I(-inf, inf) = e^{i offset} 2^{i alpha} int_{-pi/2}^{pi/2} cos^{-i alpha} theta e^{i c theta} dtheta,
+    and the cosine-power integral (Gradshteyn-Ryzhik 3.631.9) gives
+    pi 4^{i alpha} Gamma(1 - i alpha) / (Gamma(1 + (c - i alpha)/2) Gamma(1 - (c + i alpha)/2)): 1e-14 of pi.
+    Its modulus is Theorem 4.2."""
+    from scipy.special import gamma, rgamma
+
+    from hydrosleigh.kernels import sleigh as ks
+
+    past, future, converged = klc.limit_drifts(tau0, c, alpha, phi0)
+    assert converged
+    offset = ks.heading_offset(tau0, c, alpha, phi0)
+    closed = (np.pi * np.exp(1j * (offset + alpha * np.log(4.0))) * gamma(1.0 - 1j * alpha)
+              * rgamma(1.0 + (c - 1j * alpha) / 2.0) * rgamma(1.0 - (c + 1j * alpha) / 2.0))
+    assert abs((future - past) - closed) < 1e-14 * np.pi
