@@ -138,3 +138,5 @@ def test_whole_line_drift_against_the_beta_integral(c, alpha, phi0, tau0):
     closed = (np.pi * np.exp(1j * (offset + alpha * np.log(4.0))) * gamma(1.0 - 1j * alpha)
               * rgamma(1.0 + (c - 1j * alpha) / 2.0) * rgamma(1.0 - (c + 1j * alpha) / 2.0))
     assert abs((future - past) - closed) < 1e-14 * np.pi
+    if alpha != 0.0:  # alpha = -D Z / E vanishes only with Z, where there are no limit circles
+        np.testing.assert_allclose(abs(closed), ks.center_distance(1.0, 1.0, alpha, c), rtol=1e-13, atol=1e-15)
