@@ -125,8 +125,8 @@ def _ordinary_grid(t: np.ndarray) -> bool:
     (``False`` sends it through the checks that name what is wrong).
 
     Steps of at least ``_TINY`` (a NaN step fails the comparison) make ``t`` strictly increasing, so its
-    largest magnitude is at an end (finite ends bound it) and its nonzero times nearest to 0 are the ones on
-    either side of 0."""
+    largest magnitude is at an end (finite ends bound it), and at most two of its times, the first two above
+    ``-_TINY``, lie in ``(-_TINY, _TINY)``."""
     first, last = float(t[0]), float(t[-1])
     if not (abs(first) <= MAX_MAGNITUDE and abs(last) <= MAX_MAGNITUDE):
         return False
@@ -134,8 +134,11 @@ def _ordinary_grid(t: np.ndarray) -> bool:
         return False
     if first >= _TINY or last <= -_TINY:
         return True
-    k = int(t.searchsorted(0.0))  # t[k - 1] < 0 <= t[k]
-    return not any(s != 0.0 and abs(s) < _TINY for s in t[max(k - 1, 0):k + 2].tolist())
+    k = int(t.searchsorted(-_TINY, "right"))
+    for time in t[k:k + 2].tolist():
+        if time != 0.0 and time < _TINY:
+            return False
+    return True
 
 
 def symmetric_positive_definite(matrix, name: str, size: int, *, rtol: float = 1e-10) -> np.ndarray:

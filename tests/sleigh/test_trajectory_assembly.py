@@ -41,7 +41,8 @@ def _accepted(t: np.ndarray) -> bool:
 
 EDGE_GRIDS = [[0.0], [TINY / 2], [-TINY / 2], [TINY], [-TINY, 0.0, TINY], [-TINY / 2, 1.0], [-1.0, -TINY / 2],
               [-1.0, -TINY / 2, 0.0], [-1.0, 0.0, TINY / 2, 1.0], [-1.0, 0.0, TINY, 1.0], [0.0, TINY],
-              [0.0, TINY / 2], [1.0, 1.0 + 2.2e-16], [-MAX_MAGNITUDE, MAX_MAGNITUDE], [0.0, 1e51], [-1e51, 0.0],
+              [0.0, TINY / 2], [-TINY / 2, TINY / 2], [-1.5 * TINY, -TINY / 2], [1.0, 1.0 + 2.2e-16],
+              [-MAX_MAGNITUDE, MAX_MAGNITUDE], [0.0, 1e51], [-1e51, 0.0],
               [0.0, np.inf], [-np.inf, 0.0], [0.0, np.nan, 2.0], [np.nan], [np.inf], [1.0, 0.0], [0.0, 0.0],
               [0.0, 2.0, 1.0, 3.0], [0.0, 1.0, np.inf, 3.0], [-3.0, -1.0, 2.0], np.linspace(-30.0, 30.0, 11),
               np.linspace(1.0, 3.0, 11), -np.geomspace(1e-300, 1.0, 7)[::-1], np.geomspace(1e-307, 1.0, 9)]
