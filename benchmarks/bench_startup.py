@@ -7,8 +7,9 @@ processes (the time of the statement inside the process, so that the interpreter
 * ``hydrosleigh asymptotics --json`` on the built-in example, against ``import numpy``;
 * the first compiled call (``batch.asymptotics`` and ``batch.trajectories`` with ``engine="numba"``) with the
   compile cache warm (after ``hydrosleigh warm-cache``) and cold (an empty ``NUMBA_CACHE_DIR``);
-* the ``engine="auto"`` threshold: a NumPy call of ``AUTO_NUMBA_WORK`` records against importing numba
-  and making the same call compiled, in a fresh process.
+* the ``engine="auto"`` thresholds (``AUTO_NUMBA_WORK`` of each kind): a NumPy call of that much work
+  against importing numba and making the same call compiled, in a fresh process: asymptotic records, the
+  samples of 201-sample batch trajectories, the samples of one trajectory.
 """
 
 from __future__ import annotations
@@ -29,9 +30,19 @@ FIRST_CALL = ("import numpy as np; from hydrosleigh import batch; "
               "m = np.array([[[2.0, -0.3, 0.4], [-0.3, 3.0, 0.5], [0.4, 0.5, 4.0]]]); "
               "batch.asymptotics(m, [0.3], [-1.0], engine='numba'); "
               "batch.trajectories(m, [0.3], [-1.0], np.linspace(-1.0, 1.0, 11), engine='numba')")
-AUTO = ("import numpy as np; from hydrosleigh import batch; from hydrosleigh.sleigh.engine import AUTO_NUMBA_WORK; "
-        "m = np.tile(np.array([[2.0, -0.3, 0.4], [-0.3, 3.0, 0.5], [0.4, 0.5, 4.0]]), (AUTO_NUMBA_WORK, 1, 1)); "
-        "batch.asymptotics(m, engine='{engine}')")
+AUTO_SETUP = ("import numpy as np; from hydrosleigh import PlanarSleigh, batch; "
+              "from hydrosleigh.sleigh.engine import AUTO_NUMBA_WORK as W; "
+              "m = np.array([[2.0, -0.3, 0.4], [-0.3, 3.0, 0.5], [0.4, 0.5, 4.0]])")
+AUTO = {
+    "asymptotics": (AUTO_SETUP + "; batch.asymptotics(np.tile(m, (W['asymptotics'], 1, 1)), engine='{engine}')",
+                    "AUTO_NUMBA_WORK['asymptotics'] records", "tensor checks, normalisation and the asymptotic fields"),
+    "trajectories": (AUTO_SETUP + "; n = W['trajectories'] // 201; batch.trajectories(np.tile(m, (n, 1, 1)), "
+                     "np.full(n, 0.3), np.full(n, -1.0), np.linspace(-20.0, 20.0, 201), engine='{engine}')",
+                     "AUTO_NUMBA_WORK['trajectories'] samples (201 per case)", "batch.trajectories"),
+    "trajectory": (AUTO_SETUP + "; PlanarSleigh(m).trajectory(0.3, -1.0, np.linspace(-30.0, 30.0, "
+                   "W['trajectory']), engine='{engine}')", "AUTO_NUMBA_WORK['trajectory'] samples",
+                   "one PlanarSleigh.trajectory"),
+}
 
 
 def fresh(statement: str, rounds: int = ROUNDS, env=None) -> float:
@@ -66,11 +77,11 @@ def run() -> list[dict]:
     rows.append(row("first compiled call in a fresh process", "cache warm (hydrosleigh warm-cache)", warm_s,
                     "cache cold (compiling)", cold_s, "not ~2 s", note="asymptotics and trajectories, numba import "
                     "included"))
-    numpy_auto = fresh(AUTO.format(engine="numpy"), rounds=3)
-    numba_auto = fresh(AUTO.format(engine="numba"), rounds=3)
-    rows.append(row("engine='auto' threshold: AUTO_NUMBA_WORK records, fresh process", "numba (import, cache load, "
-                    "call)", numba_auto, "NumPy", numpy_auto, "numba pays for itself from here",
-                    note="tensor checks, normalisation and the asymptotic fields"))
+    for statement, work, note in AUTO.values():
+        numpy_auto = fresh(statement.format(engine="numpy"), rounds=3)
+        numba_auto = fresh(statement.format(engine="numba"), rounds=3)
+        rows.append(row(f"engine='auto' threshold: {work}, fresh process", "numba (import, cache load, call)",
+                        numba_auto, "NumPy", numpy_auto, "numba pays for itself from here", note=note))
     return rows
 
 

@@ -45,7 +45,7 @@ def _cases():
     s = np.array([p for _, _, _, p in rows])
     with np.errstate(divide="ignore", invalid="ignore"):
         D, E, alpha, beta, c1, c2 = ks.solution_constants(J, L1, L2, M, Z)
-        H, A, sigma, tau0, _regime = ks.explicit_constants(J, L1, L2, M, Z, D, E, omega0, v10)
+        H, A, sigma, tau0, _regime = ks.explicit_constants(J, L1, L2, M, Z, D, E, omega0, v10, 1.0)
     return dict(J=J, L1=L1, L2=L2, M=M, Z=Z, D=D, E=E, alpha=alpha, beta=beta, c1=c1, c2=c2, H=H, A=A, sigma=sigma,
                 tau0=tau0, omega0=omega0, v10=v10, s=s, sc1=sigma * c1, sc2=sigma * c2, phi0=np.linspace(-2, 3, s.size),
                 x0=np.linspace(-1, 1, s.size), y0=np.linspace(2, -2, s.size), line=Z == 0.0, t=s / 7.0)
@@ -53,7 +53,9 @@ def _cases():
 
 CASES = _cases()
 _e = np.exp(-np.abs(CASES["s"]))
-EXTRA = dict(e=_e, e2=_e * _e, a=np.abs(CASES["s"]), tanh=np.tanh(CASES["s"]), sech=special.sech(CASES["s"]))
+EXTRA = dict(e=_e, e2=_e * _e, a=np.abs(CASES["s"]), tanh=np.tanh(CASES["s"]), sech=special.sech(CASES["s"]),
+             tiny_and_huge=np.abs(CASES["s"]) * np.logspace(-300, 300, CASES["s"].size),
+             energy_scale=np.exp2(np.linspace(-200, 200, CASES["s"].size).round()))
 
 KERNELS = [
     (special.exp_parts, ("s",)), (special.gd_from, ("s", "e")), (special.log2cosh_from, ("a", "e2")),
@@ -61,8 +63,8 @@ KERNELS = [
     (special.gudermannian, ("s",)), (special.cosh_minus_cos_over_sinh, ("alpha", "c1")),
     (ks.reduced_determinant, ("J", "L2", "M")), (ks.line_energy, ("J", "L1", "L2", "M", "Z")),
     (ks.solution_constants, ("J", "L1", "L2", "M", "Z")), (ks.kinetic_energy, ("J", "L2", "M", "omega0", "v10")),
-    (ks.amplitude, ("H", "D", "E")),
-    (ks.explicit_constants, ("J", "L1", "L2", "M", "Z", "D", "E", "omega0", "v10")),
+    (ks.amplitude, ("H", "D", "E")), (ks.velocity_scale, ("tiny_and_huge",)),
+    (ks.explicit_constants, ("J", "L1", "L2", "M", "Z", "D", "E", "omega0", "v10", "energy_scale")),
     (ks.unit_velocities, ("alpha", "beta", "sc1", "sc2", "tanh", "sech")),
     (ks.heading, ("s", "sc1", "alpha", "phi0")),
     (ks.heading_offset, ("tau0", "sc1", "alpha", "phi0")), (ks.point_c, ("sigma", "Z", "L1", "D")),
@@ -190,3 +192,18 @@ def test_auto_does_not_import_numba_for_small_work():
             "batch.asymptotics(np.array([I.matrix] * 1000), [0.3] * 1000, [-1.0] * 1000)\n"
             "assert 'numba' not in sys.modules\n")
     subprocess.run([sys.executable, "-c", code], check=True, env=env)
+
+
+def test_auto_rule_thresholds_by_kind():
+    """engine="auto" takes numba from each kind's break-even on, and never for the circulation's records (no
+    faster compiled); an explicit engine is kept whatever the work."""
+    from hydrosleigh.sleigh.engine import AUTO_NUMBA_WORK, select_engine
+
+    for kind, threshold in AUTO_NUMBA_WORK.items():
+        if np.isfinite(threshold):
+            assert select_engine("auto", int(threshold) - 1, kind) == "numpy"
+            assert select_engine("auto", int(threshold), kind) == "numba"
+        else:
+            assert select_engine("auto", 10**15, kind) == "numpy"
+        assert select_engine("numpy", 10**15, kind) == "numpy" and select_engine("numba", 0, kind) == "numba"
+    assert AUTO_NUMBA_WORK["trajectory"] > AUTO_NUMBA_WORK["trajectories"]

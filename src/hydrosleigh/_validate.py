@@ -130,8 +130,10 @@ def _ordinary_grid(t: np.ndarray) -> bool:
     first, last = float(t[0]), float(t[-1])
     if not (abs(first) <= MAX_MAGNITUDE and abs(last) <= MAX_MAGNITUDE):
         return False
-    if t.size > 1 and not float(np.subtract(t[1:], t[:-1]).min()) >= _TINY:
-        return False
+    if t.size > 1:
+        with np.errstate(invalid="ignore"):  # inf - inf inside: NaN, which fails the comparison
+            if not float(np.subtract(t[1:], t[:-1]).min()) >= _TINY:
+                return False
     if first >= _TINY or last <= -_TINY:
         return True
     k = int(t.searchsorted(-_TINY, "right"))

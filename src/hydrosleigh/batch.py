@@ -109,7 +109,7 @@ class _Cases:
 
     tensors: v.NormalisedTensors
     constants: tuple  # D, E, alpha, beta, c1, c2 of the normalised tensors
-    solution: tuple  # H (normalised), A, sigma, tau0, regime
+    solution: tuple  # H (at the tensors' own scale), A, sigma, tau0, regime
     omega0: np.ndarray
     v10: np.ndarray
     phi0: np.ndarray
@@ -118,7 +118,7 @@ class _Cases:
 
     @property
     def energy(self) -> np.ndarray:
-        return self.solution[0] if self.tensors.unit else self.solution[0] * self.tensors.scale
+        return self.solution[0]
 
     @property
     def regime(self) -> np.ndarray:
@@ -137,7 +137,7 @@ def _cases(tensors: v.NormalisedTensors, omega0, v10, phi0, x0, y0) -> _Cases:
     t = tensors
     constants = evaluate(ks.solution_constants, "numpy", t.J, t.L1, t.L2, t.M, t.Z)
     solution = evaluate(ks.explicit_constants, "numpy", t.J, t.L1, t.L2, t.M, t.Z, constants[0], constants[1],
-                        omega0, v10)
+                        omega0, v10, 1.0 if t.unit else t.scale)
     cases = _Cases(t, constants, solution, omega0, v10, phi0, x0, y0)
     bad = ~np.isfinite(cases.energy) | ~np.isfinite(solution[1])
     if np.any(bad):
@@ -176,7 +176,7 @@ def trajectories(inertias, omega0, v10, t, phi0=0.0, x0=0.0, y0=0.0, *, engine: 
     _check_output_size(f.shape[0], t.size, max_bytes)
     tensors = v.tensors(f)
     cases = _cases(tensors, omega0, v10, phi0, x0, y0)
-    return _run(cases, np.arange(len(tensors)), t, select_engine(engine, len(tensors) * t.size))
+    return _run(cases, np.arange(len(tensors)), t, select_engine(engine, len(tensors) * t.size, "trajectories"))
 
 
 def iter_trajectories(inertias, omega0, v10, t, phi0=0.0, x0=0.0, y0=0.0, *, engine: str = "auto",
@@ -193,7 +193,7 @@ def iter_trajectories(inertias, omega0, v10, t, phi0=0.0, x0=0.0, y0=0.0, *, eng
     size = cases_per_chunk if cases_per_chunk is not None else max(1, (64 << 20) // (40 * t.size))
     if not isinstance(size, int | np.integer) or size < 1:
         raise HydrosleighError(f"cases_per_chunk must be a positive integer, got {cases_per_chunk!r}")
-    chosen = select_engine(engine, min(n, size) * t.size)
+    chosen = select_engine(engine, n * t.size, "trajectories")  # numba loads once for all the chunks
     for start in range(0, n, size):
         rows = slice(start, min(start + size, n))
         yield rows, _run(cases, np.arange(rows.start, rows.stop), t, chosen)

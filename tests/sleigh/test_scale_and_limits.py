@@ -48,7 +48,8 @@ def _check_scale(c, fields, w=0.3, v=-1.0):
     one, other = reference.solution(w, v), sleigh.solution(w, v)
     for name in ("A", "tau0", "sigma", "alpha", "beta", "c1", "c2", "regime", "time_shift"):
         _close(getattr(other, name), getattr(one, name), name)
-    _close(other.energy, c * one.energy, "energy", atol=0)
+    # the energy to 1e-12, or where the reference's is subnormal (velocities ~1e-160) to the few ulps it has
+    _close(other.energy, c * one.energy, "energy", atol=16 * c * np.finfo(float).smallest_subnormal)
     a, b = reference.trajectory(w, v, T), sleigh.trajectory(w, v, T)
     for name in ("omega", "v1", "phi", "x", "y"):
         _close(getattr(b, name), getattr(a, name), f"trajectory.{name}")
@@ -166,3 +167,31 @@ def test_streamed_chunks_equal_the_whole_and_bound_the_peak(monkeypatch):
         tracemalloc.stop()
     chunk = 5 * 8 * 200 * m
     assert peak < 4 * chunk + 16 * 8 * (1 << 14) < 0.25 * 5 * 8 * n * m
+
+
+@pytest.mark.parametrize("w, v", [(2.97e-160, 0.0), (0.0, -1e-170), (3e-155, 2e-155), (1e-100, 1e-100)])
+def test_tiny_velocities_keep_the_amplitude(w, v):
+    """A is homogeneous of degree one in the velocities: data scaled by 1e-160 (H ~ 1e-320 would be subnormal,
+    found by the scale-invariance property) give A scaled by the same factor to 1e-15, the same tau0, sigma and
+    regime, not a loss of precision or a false rest."""
+    sleigh = PlanarSleigh(PlanarInertia(**BASE))
+    unit = max(abs(w), abs(v))
+    one, small = sleigh.solution(w / unit, v / unit), sleigh.solution(w, v)
+    assert small.regime == one.regime
+    np.testing.assert_allclose(small.A, one.A * unit, rtol=1e-15)
+    for name in ("tau0", "sigma"):
+        np.testing.assert_allclose(getattr(small, name), getattr(one, name), rtol=1e-14, atol=1e-15)
+
+
+def test_tiny_velocities_on_a_huge_tensor_keep_the_energy():
+    """Velocities ~1e-160 on a tensor scaled by 1e45: the energy ~1e-274 is a normal number, computed without the
+    subnormal intermediate of the normalised tensor (1e-14 against the formula with the factors regrouped)."""
+    fields = dict(BASE)
+    w, v, c = 2.97e-160, -1.3e-160, 1e45
+    sleigh = PlanarSleigh(c * PlanarInertia(**fields).matrix)
+    J, L2, M = fields["J"], fields["L2"], fields["M"]
+    unit = 1e160
+    want = 0.5 * (J * (w * unit) ** 2 + M * (v * unit) ** 2 - 2.0 * L2 * (w * unit) * (v * unit)) * c / unit / unit
+    np.testing.assert_allclose(sleigh.solution(w, v).energy, want, rtol=1e-14)
+    np.testing.assert_allclose(batch.asymptotics(sleigh.inertia.matrix[None], [w], [v])["energy"][0], want,
+                               rtol=1e-14)

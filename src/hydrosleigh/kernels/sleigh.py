@@ -24,10 +24,10 @@ from ._jit import jit, where
 from .special import cosh_minus_cos_over_sinh, exp_parts, gd_from, log2cosh_from, sech_from
 
 __all__ = ["ON_LINE_TOLERANCE", "PI", "reduced_determinant", "line_energy", "solution_constants", "kinetic_energy",
-           "amplitude", "explicit_constants", "unit_velocities", "heading", "heading_from", "heading_offset",
-           "c_coordinate", "point_c", "body_point", "body_point_cs", "limit_radius", "center_distance",
-           "turning_angle", "stability_rate", "limit_rotation", "has_invariant_measure", "uniform_motion",
-           "asymptotic_fields", "tensor_scale", "asymptotic_rows"]
+           "amplitude", "velocity_scale", "explicit_constants", "unit_velocities", "heading", "heading_from",
+           "heading_offset", "c_coordinate", "point_c", "body_point", "body_point_cs", "limit_radius",
+           "center_distance", "turning_angle", "stability_rate", "limit_rotation", "has_invariant_measure",
+           "uniform_motion", "asymptotic_fields", "tensor_scale", "asymptotic_rows"]
 
 # Regime codes, in the order of hydrosleigh.sleigh.records.Regime.
 TRANSITION, EQUILIBRIUM, ALL_EQUILIBRIA, REST = 0, 1, 2, 3
@@ -78,19 +78,34 @@ def amplitude(H, D, E):
 
 
 @jit
-def explicit_constants(J, L1, L2, M, Z, D, E, omega0, v10):
-    """``H, A, sigma, tau0`` and the regime code of the explicit solution through ``(omega0, v10)`` at
-    ``t = 0`` (eq. (20) of [1]_ with ``T = A t + tau0``).
+def velocity_scale(magnitude):
+    """1 for ``magnitude`` in ``[2^-64, 2^64]`` (or 0), else the power of two ``2^floor(log2 magnitude)`` (an
+    integer power: ``exp2`` of it is exact): dividing velocities by it is exact, keeps the energy's products in
+    the normal range, and in the band changes no bit."""
+    inside = ((magnitude >= 2.0**-64) & (magnitude <= 2.0**64)) | (magnitude == 0.0)
+    return where(inside, 1.0, np.exp2(np.floor(np.log2(where(inside, 1.0, magnitude)))))
 
-    ``tau0`` comes without cancellation from
+
+@jit
+def explicit_constants(J, L1, L2, M, Z, D, E, omega0, v10, energy_scale):
+    """``H, A, sigma, tau0`` and the regime code of the explicit solution through ``(omega0, v10)`` at
+    ``t = 0`` (eq. (20) of [1]_ with ``T = A t + tau0``), for a tensor normalised by ``energy_scale`` (a power of
+    two; ``H`` is the energy of the tensor before normalising, ``energy_scale`` times that of the normalised one).
+
+    ``A`` comes from velocities scaled by a power of two (:func:`velocity_scale`: no underflow of ``H``) and
+    ``tau0`` without cancellation from
     ``sigma sech tau0 = (L1 omega0 + Z v10) / (A sqrt D)`` and
     ``tanh tau0 = ((Z L2 + M L1) v10 - (L1 L2 + Z J) omega0) / (A D)`` as
     ``tau0 = arcsinh(tanh / |sech|)``. The regime is :data:`TRANSITION`, :data:`EQUILIBRIUM` (data on the
     line ``L1 omega + Z v1 = 0``), :data:`REST` (``H = 0``) or :data:`ALL_EQUILIBRIA` (``L1 = Z = 0``);
     ``sigma`` and ``tau0`` are 0 outside the transition.
     """
-    H = kinetic_energy(J, L2, M, omega0, v10)
-    A = amplitude(H, D, E)
+    # H and A are homogeneous in the velocities: from power-of-two scaled ones, so that no intermediate energy
+    # underflows (|omega0| ~ 1e-160 gives H ~ 1e-320, subnormal, and A off by 1e-6)
+    scale = velocity_scale(np.maximum(np.abs(omega0), np.abs(v10)))
+    H_scaled = kinetic_energy(J, L2, M, omega0 / scale, v10 / scale)
+    H = H_scaled * (energy_scale * scale * scale)
+    A = amplitude(H_scaled, D, E) * scale
     safe_A = where(A > 0.0, A, 1.0)
     signed_sech = (L1 * omega0 + Z * v10) / (safe_A * np.sqrt(D))
     tanh0 = ((Z * L2 + M * L1) * v10 - (L1 * L2 + Z * J) * omega0) / (safe_A * D)

@@ -126,7 +126,7 @@ def with_circulation(asymptotics, inertias, circulation, density, conformal_cent
         out["motion"][rows] = NO_MOTION
         return out
     table = _data(tuple(c[rows] for c in constants), chi[rows], tuple(a[rows] for a in initial),
-                  select_engine(engine, rows.size))
+                  select_engine(engine, rows.size, "circulation"))
     _fill(out, rows, table)
     return out
 

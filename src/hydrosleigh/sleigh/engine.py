@@ -4,19 +4,30 @@
 ``"numpy"`` calls them on arrays, ``"numba"`` runs their compiled versions (the optional extra ``[fast]``;
 compiled once, then cached on disk). The results agree to rounding (``tests/test_kernels_engines.py``).
 
-The auto rule: ``"auto"`` is ``"numba"`` when the work -- trajectory samples times cases, or asymptotic
-records -- is at least :data:`AUTO_NUMBA_WORK` and numba is installed; else ``"numpy"``, and numba is not
-even imported. The rule depends on the work only, never on what the process did before, so that a result
-does not change with the history of the process (a sweep resumed in worker processes is identical to the
-uninterrupted run). Once loaded, the compiled kernels are faster than the NumPy ones at every size measured
-(one trajectory of 50 samples: 84 us against 194 us; 100 asymptotic records: 20 us against 100 us), but
-importing numba and loading the cached kernels costs 0.5 to 3 s, which only a call of about a million
-elements repays (10,000 trajectories of 201 samples save about 0.6 s). Measured on a shared 2-core Xeon
-with the cases of ``benchmarks/bench_exact.py`` and ``benchmarks/bench_batch.py`` at smaller sizes;
+The auto rule: ``"auto"`` is ``"numba"`` when the work of the call is at least the break-even of its kind in
+:data:`AUTO_NUMBA_WORK` and numba is installed; else ``"numpy"``, and numba is not even imported. The rule
+depends on the work only, never on what the process did before, so that a result does not change with the
+history of the process (a sweep resumed in worker processes is identical to the uninterrupted run). Once
+loaded, the compiled kernels are faster than the NumPy ones at every size measured, but importing numba and
+loading the cached kernels costs about a second (0.4 s of it numba's import), which only large work repays.
+The thresholds are the break-evens measured in fresh processes on a shared 2-core Xeon (2026-12-15, medians
+of 3; ``benchmarks/bench_startup.py`` prints the comparison at each threshold), where the first large call of
+either engine also pays the page faults of its fresh output memory:
+
+- ``"asymptotics"`` (records of ``batch.asymptotics``): 2e6 records (at 1e6 NumPy took 0.9-1.2 s and numba
+  2.0-3.0 s, at 4e6 4.2 s and 2.0 s);
+- ``"trajectories"`` (cases times samples of ``batch.trajectories``, the whole call, chunks included): 4e6
+  samples (201-sample cases: 1.76 s NumPy, 1.72 s numba);
+- ``"trajectory"`` (samples of one exact trajectory): 1e7 samples (4.1-9.8 s NumPy, 5.3-6.2 s numba);
+- ``"circulation"`` (records of the circulation's asymptotic data): never, since the compiled kernels are no
+  faster there per record (``benchmarks/bench_circulation.py``).
+
 ``tests/test_kernels_engines.py`` checks that small work does not import numba.
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
@@ -26,11 +37,13 @@ from ..kernels._jit import compiled, numba_available
 __all__ = ["AUTO_NUMBA_WORK", "ENGINES", "evaluate", "select_engine"]
 
 ENGINES = ("auto", "numpy", "numba")
-AUTO_NUMBA_WORK = 1_000_000
+AUTO_NUMBA_WORK = {"asymptotics": 2_000_000, "trajectories": 4_000_000, "trajectory": 10_000_000,
+                   "circulation": math.inf}
 
 
-def select_engine(engine: str, work: int) -> str:
-    """``"numpy"`` or ``"numba"`` for ``engine`` and ``work`` elements (the auto rule above).
+def select_engine(engine: str, work: int, kind: str = "asymptotics") -> str:
+    """``"numpy"`` or ``"numba"`` for ``engine`` and ``work`` elements of the ``kind`` of
+    :data:`AUTO_NUMBA_WORK` (the auto rule above).
 
     Raises
     ------
@@ -42,7 +55,7 @@ def select_engine(engine: str, work: int) -> str:
     if engine not in ENGINES:
         raise HydrosleighError(f"engine must be 'auto', 'numpy' or 'numba', got {engine!r}")
     if engine == "auto":
-        return "numba" if work >= AUTO_NUMBA_WORK and numba_available() else "numpy"
+        return "numba" if work >= AUTO_NUMBA_WORK[kind] and numba_available() else "numpy"
     if engine == "numba" and not numba_available():
         from .._optional import import_optional
 

@@ -135,8 +135,8 @@ def explicit_solution(inertia: PlanarInertia, omega0: float, v10: float, phi0: f
     n = inertia.normalised
     D, E, alpha, beta, c1, c2 = inertia.normalised_constants
     with np.errstate(divide="ignore", invalid="ignore"):
-        H, A, sigma, tau0, code = ks.explicit_constants(n.J, n.L1, n.L2, n.M, n.Z, D, E, omega0, v10)
-    energy = float(H) * n.scale
+        H, A, sigma, tau0, code = ks.explicit_constants(n.J, n.L1, n.L2, n.M, n.Z, D, E, omega0, v10, n.scale)
+    energy = float(H)
     if not (math.isfinite(energy) and math.isfinite(A)):
         raise HydrosleighError(f"omega0, v10: the energy of ({omega0:g}, {v10:g}) overflows float64")
     if E == 0.0:

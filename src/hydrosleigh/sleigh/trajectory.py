@@ -233,7 +233,7 @@ def exact_state(sol, t, x0: float = 0.0, y0: float = 0.0, engine: str = "auto"):
     ``engine``: ``"numpy"``, ``"numba"`` or ``"auto"`` (:func:`hydrosleigh.sleigh.engine.select_engine`).
     """
     t = np.asarray(t, dtype=np.float64)
-    engine = select_engine(engine, t.size)
+    engine = select_engine(engine, t.size, "trajectory")
     if sol.regime != Regime.TRANSITION:
         phi, x, y = ks.uniform_motion(sol.omega0, sol.v10, t, sol.phi0, x0, y0)
         return np.full(t.shape, sol.omega0), np.full(t.shape, sol.v10), phi, x, y
@@ -248,7 +248,7 @@ def exact_fields(sol, t, x0: float = 0.0, y0: float = 0.0, engine: str = "auto")
     momenta in the tensor of ``sol.inertia`` (:mod:`hydrosleigh.kernels.reaction`: closed forms, no EPS solve).
     The compiled engine writes into these arrays directly."""
     t = np.asarray(t, dtype=np.float64)
-    engine = select_engine(engine, t.size)
+    engine = select_engine(engine, t.size, "trajectory")
     m = t.size
     inertia, n = sol.inertia, sol.inertia.normalised
     physical = (inertia.J, inertia.L2, inertia.M, math.sqrt(inertia.normalised_constants[0]) * n.scale)
