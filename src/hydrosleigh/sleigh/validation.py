@@ -20,7 +20,7 @@ from ..kernels.sleigh import line_energy, reduced_determinant, store_asymptotic_
 __all__ = ["NormalisedTensors", "per_case", "tensors"]
 
 SPD_RTOL = 1e-10  # as hydrosleigh._validate.symmetric_positive_definite
-BLOCK = 16384  # rows per block: temporaries stay in cache
+BLOCK = 4096  # rows per block: temporaries stay in cache
 _LOWER, _UPPER = [3, 6, 7], [1, 2, 5]  # flat indices of the entries below and above the diagonal
 TINY = 2.2250738585072014e-308
 OK, DOUBTFUL = 0, 1  # statuses of tensor_rows
