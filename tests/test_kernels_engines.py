@@ -63,7 +63,7 @@ KERNELS = [
     (special.gudermannian, ("s",)), (special.cosh_minus_cos_over_sinh, ("alpha", "c1")),
     (ks.reduced_determinant, ("J", "L2", "M")), (ks.line_energy, ("J", "L1", "L2", "M", "Z")),
     (ks.solution_constants, ("J", "L1", "L2", "M", "Z")), (ks.kinetic_energy, ("J", "L2", "M", "omega0", "v10")),
-    (ks.amplitude, ("H", "D", "E")), (ks.velocity_scale, ("tiny_and_huge",)),
+    (ks.amplitude, ("H", "D", "E")), (ks.power_of_two_scale, ("tiny_and_huge",)),
     (ks.explicit_constants, ("J", "L1", "L2", "M", "Z", "D", "E", "omega0", "v10", "energy_scale")),
     (ks.unit_velocities, ("alpha", "beta", "sc1", "sc2", "tanh", "sech")),
     (ks.heading, ("s", "sc1", "alpha", "phi0")),

@@ -24,10 +24,10 @@ from ._jit import jit, where
 from .special import cosh_minus_cos_over_sinh, exp_parts, gd_from, log2cosh_from, sech_from
 
 __all__ = ["ON_LINE_TOLERANCE", "PI", "reduced_determinant", "line_energy", "solution_constants", "kinetic_energy",
-           "amplitude", "velocity_scale", "explicit_constants", "unit_velocities", "heading", "heading_from",
+           "amplitude", "power_of_two_scale", "explicit_constants", "unit_velocities", "heading", "heading_from",
            "heading_offset", "c_coordinate", "point_c", "body_point", "body_point_cs", "limit_radius",
            "center_distance", "turning_angle", "stability_rate", "limit_rotation", "has_invariant_measure",
-           "uniform_motion", "asymptotic_fields", "tensor_scale", "asymptotic_rows"]
+           "uniform_motion", "asymptotic_fields", "asymptotic_rows"]
 
 # Regime codes, in the order of hydrosleigh.sleigh.records.Regime.
 TRANSITION, EQUILIBRIUM, ALL_EQUILIBRIA, REST = 0, 1, 2, 3
@@ -78,21 +78,12 @@ def amplitude(H, D, E):
 
 
 @jit
-def velocity_scale(magnitude):
-    """1 for ``magnitude`` in ``[2^-64, 2^64]`` (or 0), else the power of two ``2^floor(log2 magnitude)`` (an
-    integer power: ``exp2`` of it is exact): dividing velocities by it is exact, keeps the energy's products in
-    the normal range, and in the band changes no bit."""
-    inside = ((magnitude >= 2.0**-64) & (magnitude <= 2.0**64)) | (magnitude == 0.0)
-    return where(inside, 1.0, np.exp2(np.floor(np.log2(where(inside, 1.0, magnitude)))))
-
-
-@jit
 def explicit_constants(J, L1, L2, M, Z, D, E, omega0, v10, energy_scale):
     """``H, A, sigma, tau0`` and the regime code of the explicit solution through ``(omega0, v10)`` at
     ``t = 0`` (eq. (20) of [1]_ with ``T = A t + tau0``), for a tensor normalised by ``energy_scale`` (a power of
     two; ``H`` is the energy of the tensor before normalising, ``energy_scale`` times that of the normalised one).
 
-    ``A`` comes from velocities scaled by a power of two (:func:`velocity_scale`: no underflow of ``H``) and
+    ``A`` comes from velocities scaled by a power of two (:func:`power_of_two_scale`: no underflow of ``H``) and
     ``tau0`` without cancellation from
     ``sigma sech tau0 = (L1 omega0 + Z v10) / (A sqrt D)`` and
     ``tanh tau0 = ((Z L2 + M L1) v10 - (L1 L2 + Z J) omega0) / (A D)`` as
@@ -102,7 +93,7 @@ def explicit_constants(J, L1, L2, M, Z, D, E, omega0, v10, energy_scale):
     """
     # H and A are homogeneous in the velocities: from power-of-two scaled ones, so that no intermediate energy
     # underflows (|omega0| ~ 1e-160 gives H ~ 1e-320, subnormal, and A off by 1e-6)
-    scale = velocity_scale(np.maximum(np.abs(omega0), np.abs(v10)))
+    scale = power_of_two_scale(np.maximum(np.abs(omega0), np.abs(v10)))
     H_scaled = kinetic_energy(J, L2, M, omega0 / scale, v10 / scale)
     H = H_scaled * (energy_scale * scale * scale)
     A = amplitude(H_scaled, D, E) * scale
@@ -256,18 +247,16 @@ def asymptotic_fields(J, L1, L2, M, Z):
             loops, limit_rotation(Z), stability_rate(E, D), has_invariant_measure(L1, Z))
 
 
-def tensor_scale(magnitude):
-    """The divisor that normalises a tensor whose largest diagonal entry is ``magnitude`` (which bounds every
-    entry of a positive-definite tensor): 1 between ``2^-64`` and ``2^64``, else the power of two ``s`` with
-    ``magnitude / s`` in ``[1/2, 1)``. Dividing by a power of two is exact and every closed form here is
-    homogeneous, so the normalised tensor gives the same motion, and in the band (where no product of the
-    closed forms over- or underflows) the same bits."""
-    magnitude = np.asarray(magnitude, dtype=np.float64)
-    inside = (magnitude >= 2.0**-64) & (magnitude <= 2.0**64)
-    if np.all(inside):
-        return np.ones(magnitude.shape)
-    exponent = np.frexp(np.where(magnitude > 0.0, magnitude, 1.0))[1]
-    return np.where(inside, 1.0, np.ldexp(1.0, exponent))
+@jit
+def power_of_two_scale(magnitude):
+    """1 for ``magnitude`` in ``[2^-64, 2^64]`` (or 0), else the power of two ``s = 2^(floor(log2 magnitude) +
+    1)`` (an integer power: ``exp2`` of it is exact), ``magnitude / s`` in ``[1/2, 1)`` up to the rounding of
+    ``log2``. The divisor that normalises a tensor by its largest diagonal entry (which bounds every entry of a
+    positive-definite tensor), and initial velocities by the larger of them: dividing by a power of two is
+    exact and every closed form here is homogeneous, so the normalised values give the same motion, and in the
+    band (where no product of the closed forms over- or underflows) the same bits."""
+    inside = ((magnitude >= 2.0**-64) & (magnitude <= 2.0**64)) | (magnitude == 0.0)
+    return where(inside, 1.0, np.exp2(np.floor(np.log2(where(inside, 1.0, magnitude))) + 1.0))
 
 
 @jit

@@ -22,7 +22,7 @@ __all__ = ["Normalised", "PlanarInertia"]
 
 _FIELDS = ("J", "L1", "L2", "M", "N", "Z")
 Normalised = NamedTuple("Normalised", [("scale", float)] + [(name, float) for name in _FIELDS])
-Normalised.__doc__ = "The tensor divided by ``scale`` (:func:`~hydrosleigh.kernels.sleigh.tensor_scale`)."
+Normalised.__doc__ = "The tensor divided by ``scale`` (:func:`~hydrosleigh.kernels.sleigh.power_of_two_scale`)."
 
 
 @dataclass(frozen=True)
@@ -77,11 +77,11 @@ class PlanarInertia:
 
     @functools.cached_property
     def normalised(self) -> Normalised:
-        """The components divided by :func:`~hydrosleigh.kernels.sleigh.tensor_scale` of the largest diagonal
+        """The components divided by :func:`~hydrosleigh.kernels.sleigh.power_of_two_scale` of the largest diagonal
         entry: exact, and every closed form is homogeneous, so the motion computed from them is that of this
         tensor at any scale."""
         values = (self.J, self.L1, self.L2, self.M, self.N, self.Z)
-        scale = float(ks.tensor_scale(max(self.J, self.M, self.N)))
+        scale = float(ks.power_of_two_scale(max(self.J, self.M, self.N)))
         return Normalised(scale, *(v / scale for v in values))
 
     @functools.cached_property

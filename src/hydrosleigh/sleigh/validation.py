@@ -4,7 +4,7 @@ The criteria are those of :class:`~hydrosleigh.sleigh.planar_inertia.PlanarInert
 API: entries finite and at most :data:`hydrosleigh._validate.MAX_MAGNITUDE` in magnitude, symmetric to
 ``1e-10`` of the largest entry, positive definite with ``lambda_min > 1e-10 lambda_max``; errors name the
 offending index. The tensors are returned divided by a power of two near their largest entry
-(:func:`~hydrosleigh.kernels.sleigh.tensor_scale`), exactly, so that no product of entries overflows.
+(:func:`~hydrosleigh.kernels.sleigh.power_of_two_scale`), exactly, so that no product of entries overflows.
 """
 
 from __future__ import annotations
@@ -83,7 +83,7 @@ def tensor_field_rows(f, rtol, bound, J, L1, L2, M, N, Z, status, out):
 
 class NormalisedTensors:
     """``J, L1, L2, M, N, Z`` (``(n,)`` each) of the symmetrised tensors divided by ``scale`` (``(n,)``),
-    :func:`~hydrosleigh.kernels.sleigh.tensor_scale` of the largest diagonal entry; ``unit`` when every
+    :func:`~hydrosleigh.kernels.sleigh.power_of_two_scale` of the largest diagonal entry; ``unit`` when every
     scale is 1."""
 
     NAMES = ("J", "L1", "L2", "M", "N", "Z")
@@ -100,8 +100,8 @@ class NormalisedTensors:
         J, M, N = columns[0], columns[4], columns[8]
         if not (min(J.min(), M.min(), N.min()) >= 2.0**-64 and max(J.max(), M.max(), N.max()) <= 2.0**64):
             diagonal = np.maximum(np.maximum(J, M), N)
-            if not (diagonal.min() >= 2.0**-64 and diagonal.max() <= 2.0**64):  # else tensor_scale is 1 throughout
-                scale = ks.tensor_scale(diagonal)
+            if not (diagonal.min() >= 2.0**-64 and diagonal.max() <= 2.0**64):  # else the scale is 1 throughout
+                scale = ks.power_of_two_scale(diagonal)
                 if self.unit:
                     self.scale = np.ones(len(self))
                 self.scale[block] = scale
