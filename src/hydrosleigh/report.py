@@ -56,7 +56,7 @@ FORMULAS = (
     ("time_shift", "t<sub>0</sub>", "the centre of the transition, T = A (t − t<sub>0</sub>)",
      "eq. (20), time origin"),
     ("limit_centers", "centres (plane)", "limit positions of C for t → −∞ and t → +∞",
-     "Proposition 4.1 (computed by quadrature)"),
+     "Proposition 4.1 (the drift series of C; quadrature where it does not converge)"),
 )
 
 DISCREPANCIES = (

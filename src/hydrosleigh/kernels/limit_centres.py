@@ -10,7 +10,8 @@ Theorem 4.2 of [1]_ (a check in the tests). The phase at ``tau0`` is ``phi0`` it
 ``alpha log(2 cosh tau0)`` enters ``I(tau0, .)``.
 
 The series is tried for ``|alpha| + |c| <=`` :data:`SERIES_LIMIT` (its terms stay within ~1e5 of the sum);
-rows where it did not converge or a term exceeded ``LARGEST_TERM`` are reported (those take the quadrature,
+rows where it did not converge or a term exceeded
+:data:`~hydrosleigh.kernels.drift_series.LARGEST_TERM` are reported (those take the quadrature,
 :mod:`hydrosleigh.sleigh.centres`).
 
 References
@@ -24,11 +25,10 @@ from __future__ import annotations
 import numpy as np
 
 from ._jit import jit, where
-from .drift_series import LARGEST_TERM, MAX_TERMS, Z_HALF, limit_sums, z_of
+from .drift_series import limit_sums, z_of
 from .sleigh import body_point, heading, heading_offset, point_c
 
-__all__ = ["MAX_TERMS", "SERIES_LIMIT", "Z_HALF", "LARGEST_TERM", "limit_drifts", "limit_centre_points",
-           "limit_centre_rows"]
+__all__ = ["SERIES_LIMIT", "limit_drifts", "limit_centre_points", "limit_centre_rows"]
 
 SERIES_LIMIT = 8.0  # |alpha| + |c| up to which the terms stay within ~1e5 of the sum (module docstring)
 
