@@ -19,6 +19,13 @@ v1 = -1.0
 """
 
 
+def length_scale(inertia) -> float:
+    """The length a planar trajectory's position errors are measured against: 1 plus the limit radius
+    ``|L1/Z|`` (``|L1|`` for ``Z = 0``), capped at 1e12."""
+    radius = abs(inertia.L1 / inertia.Z) if inertia.Z != 0.0 else abs(inertia.L1)
+    return 1.0 + min(radius, 1e12)
+
+
 def random_spd(rng: np.random.Generator, n: int, condition: float = 20.0) -> np.ndarray:
     """A random symmetric positive-definite matrix with eigenvalues in [1, condition]."""
     q, _ = np.linalg.qr(rng.normal(size=(n, n)))

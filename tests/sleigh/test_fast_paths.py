@@ -17,6 +17,8 @@ import pytest
 from hydrosleigh import PlanarInertia, PlanarSleigh
 from hydrosleigh.sleigh import trajectory as tr
 
+from hydro_testing import length_scale
+
 BASE = dict(J=5.0, L1=1.5, L2=0.9, M=6.1, N=14.2, Z=4.4)
 TENSORS = [BASE, {**BASE, "Z": 1e-160}, {**BASE, "L1": 0.0}, {**BASE, "Z": 0.0}, {**BASE, "L1": 0.0, "Z": 0.0},
            dict(J=1.0, L1=2.0, L2=-0.2, M=6.1, N=14.2, Z=0.3)]
@@ -36,12 +38,6 @@ def _grids(sol):
     return [np.linspace(-40.0, 40.0, 401) / A, np.linspace(-1e3, 1e3, 1001) / A, np.linspace(-1e8, 1e8, 201) / A,
             centre + np.linspace(3.0, 90.0, 301) / A, centre + np.linspace(-50.0, -45.0, 7) / A, np.array([2.5 / A]),
             np.array([-1.0, 1.5]) / A, np.linspace(-30.0, 30.0, 11) / A]
-
-
-def _length(sleigh, sol):
-    I = sleigh.inertia
-    radius = abs(I.L1 / I.Z) if I.Z != 0.0 else abs(I.L1)
-    return 1.0 + min(radius, 1e12)
 
 
 @pytest.mark.parametrize("tensor", TENSORS, ids=IDS)
@@ -78,7 +74,7 @@ def test_fast_paths_equal_the_general_quadrature(tensor, engine):
         sol = sleigh.solution(omega0, v10, 0.3)
         if sol.regime != "transition":
             continue
-        length = _length(sleigh, sol)
+        length = length_scale(sleigh.inertia)
         for t in _grids(sol):
             xi, _mu, _multipliers, phi, position = tr.exact_fields(sol, t, 1.0, -2.0, engine=engine)
             got = [xi[:, 0], xi[:, 1], phi, position[:, 0], position[:, 1]]

@@ -24,6 +24,8 @@ from hydrosleigh._validate import MAX_MAGNITUDE, _ordinary_grid, time_grid
 from hydrosleigh.errors import HydrosleighError
 from hydrosleigh.sleigh.trajectory import exact_state
 
+from hydro_testing import length_scale
+
 TINY = np.finfo(np.float64).tiny
 BASE = dict(J=5.0, L1=1.5, L2=0.9, M=6.1, N=14.2, Z=4.4)
 TENSORS = [BASE, {**BASE, "Z": 0.0}, {**BASE, "L1": 0.0}, {**BASE, "Z": 1e-3, "L1": 40.0, "N": 400.0},
@@ -76,18 +78,13 @@ def _grids(sol):
             sol.time_shift + np.linspace(3.0, 90.0, 31) / A, np.array([2.5 / A]), np.geomspace(0.01, 50.0, 40) / A]
 
 
-def _length(inertia):
-    radius = abs(inertia.L1 / inertia.Z) if inertia.Z != 0.0 else abs(inertia.L1)
-    return 1.0 + min(radius, 1e12)
-
-
 @pytest.mark.parametrize("engine", ["numpy", "numba"])
 @pytest.mark.parametrize("tensor", TENSORS, ids=IDS)
 def test_trajectory_is_the_exact_state_with_the_closed_form_reaction(tensor, engine):
     if engine == "numba":
         pytest.importorskip("numba", reason="numba (the [fast] extra) is not installed")
     sleigh = PlanarSleigh(PlanarInertia(**tensor))
-    system, length = sleigh.eps_system, _length(sleigh.inertia)
+    system, length = sleigh.eps_system, length_scale(sleigh.inertia)
     for omega0, v10 in [(0.3, -1.0), (-1.0, 3.0), (-tensor["Z"] * 0.7, tensor["L1"] * 0.7), (0.0, 0.0)]:
         sol = sleigh.solution(omega0, v10, 0.3)
         for t in _grids(sol):
@@ -117,7 +114,7 @@ def test_trajectory_is_the_exact_state_with_the_closed_form_reaction(tensor, eng
 def test_engines_agree_on_the_whole_trajectory(tensor):
     pytest.importorskip("numba", reason="numba (the [fast] extra) is not installed")
     sleigh = PlanarSleigh(PlanarInertia(**tensor))
-    length = _length(sleigh.inertia)
+    length = length_scale(sleigh.inertia)
     for t in (np.linspace(-30.0, 30.0, 11), np.linspace(-10.0, 10.0, 1001), np.linspace(-1e3, 1e3, 1001)):
         a, b = (sleigh.trajectory(0.3, -1.0, t, engine=e) for e in ("numpy", "numba"))
         for name in ("xi", "mu", "multipliers", "orientation", "energy"):
