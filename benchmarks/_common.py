@@ -1,8 +1,9 @@
-"""Shared helpers of the benchmarks: best-of timing, the 5-state planar system for SciPy, test designs."""
+"""Shared helpers of the benchmarks: best-of and median timing, the 5-state planar system for SciPy, test designs."""
 
 from __future__ import annotations
 
 import math
+import statistics
 import time
 
 import numpy as np
@@ -22,6 +23,23 @@ def best_time(function, repeats: int = 5, budget: float = 2.0):
         if spent > budget:
             break
     return best, value
+
+
+def interleaved(functions: dict, rounds: int, budget: float = 20.0) -> dict:
+    """Median wall time of each function over ``rounds`` rounds (fewer past ``budget`` s), run one after the other
+    in every round; a warm-up call first."""
+    times = {name: [] for name in functions}
+    for function in functions.values():
+        function()
+    started = time.perf_counter()
+    for _ in range(rounds):
+        for name, function in functions.items():
+            start = time.perf_counter()
+            function()
+            times[name].append(time.perf_counter() - start)
+        if time.perf_counter() - started > budget:
+            break
+    return {name: statistics.median(values) for name, values in times.items()}
 
 
 def planar_rhs(inertia):

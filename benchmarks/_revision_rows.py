@@ -8,24 +8,17 @@ and the solve_ivp DOP853 baseline of the exact-trajectory rows measured in the s
 from __future__ import annotations
 
 import json
-import statistics
 import sys
-import time
 
 import numpy as np
-from _common import random_designs, solve_planar
+from _common import interleaved, random_designs, solve_planar
 
 OMEGA0, V10 = 0.3, -1.0
 
 
-def median_time(function, rounds: int, budget: float = 4.0) -> float:
-    function()
-    times, start = [], time.perf_counter()
-    while len(times) < rounds and (len(times) < 3 or time.perf_counter() - start < budget):
-        begin = time.perf_counter()
-        function()
-        times.append(time.perf_counter() - begin)
-    return statistics.median(times)
+def median_time(function, rounds: int) -> float:
+    """The median of ``rounds`` calls after a warm-up (:func:`_common.interleaved` of one function)."""
+    return interleaved({"row": function}, rounds=rounds)["row"]
 
 
 def main(which: list[str]) -> dict:

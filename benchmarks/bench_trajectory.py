@@ -19,12 +19,10 @@ Gauss--Legendre quadrature of the reconstruction, independent of the code under 
 
 from __future__ import annotations
 
-import statistics
 import sys
-import time
 
 import numpy as np
-from _common import row, solve_planar
+from _common import interleaved, row, solve_planar
 from _mp_reference import reference
 
 from hydrosleigh import PlanarSleigh
@@ -56,23 +54,6 @@ def floor_loop(t, A, tau0, sigma_c1, sigma_c2, alpha, beta, offset, out):
         u_omega, u_v1 = unit_velocities(alpha, beta, sigma_c1, sigma_c2, np.tanh(T), sech)
         out[0, k], out[1, k], out[2, k] = A * u_omega, A * u_v1, phi
         out[3, k], out[4, k] = np.cos(phi), np.sin(phi)
-
-
-def interleaved(functions: dict, rounds: int = ROUNDS, budget: float = 20.0) -> dict:
-    """Median wall time of each function over ``rounds`` rounds (fewer past ``budget`` s), run one after the other
-    in every round; a warm-up call first."""
-    times = {name: [] for name in functions}
-    for function in functions.values():
-        function()
-    started = time.perf_counter()
-    for _ in range(rounds):
-        for name, function in functions.items():
-            start = time.perf_counter()
-            function()
-            times[name].append(time.perf_counter() - start)
-        if time.perf_counter() - started > budget:
-            break
-    return {name: statistics.median(values) for name, values in times.items()}
 
 
 def numbalsoda_peer(inertia):
@@ -137,7 +118,7 @@ def case(sleigh, peer, m: int, span: float, scipy_rounds: int) -> list[dict]:
     }
     if peer is not None:
         functions["numbalsoda"] = lambda: peer(t)
-    s = interleaved(functions)
+    s = interleaved(functions, rounds=ROUNDS)
     scipy_s = interleaved({"scipy": lambda: solve_planar(inertia, OMEGA0, V10, t)}, rounds=scipy_rounds)["scipy"]
     label = f"exact trajectory, {m} samples, span +-{span:g}"
     errors = {}
