@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import functools
 import hashlib
-import marshal
 import types
 
 import numpy as np
@@ -87,11 +86,30 @@ def _callees(function) -> dict:
             if isinstance(f, types.FunctionType) and hasattr(f, "__hydrosleigh_jit__") and f is not function}
 
 
+def _code_text(code: types.CodeType) -> str:
+    """A text that identifies ``code`` (instructions, names, constants) and is the same in every process.
+
+    Not ``marshal.dumps``: its bytes depend on the reference counts of the constants (an object referenced
+    more than once is written with a back-reference flag), which numba's compilation of another kernel
+    changes, so a process that compiled some kernels keyed the same code differently from one that loaded
+    them from the cache, and ``warm-cache`` did not warm the next process."""
+    consts = []
+    for value in code.co_consts:
+        if isinstance(value, types.CodeType):
+            consts.append(_code_text(value))
+        elif isinstance(value, frozenset):  # iteration order follows string hashing, which varies by process
+            consts.append(f"frozenset({sorted(map(repr, value))})")
+        else:
+            consts.append(f"{type(value).__name__}:{value!r}")
+    return repr((code.co_code.hex(), code.co_names, code.co_varnames, code.co_freevars, code.co_cellvars,
+                 code.co_argcount, code.co_kwonlyargcount, code.co_flags, consts))
+
+
 def _digest(function, seen=None) -> str:
     """A digest of the code of ``function`` and of every kernel it calls, and of the numbers it reads."""
     seen = set() if seen is None else seen
     seen.add(function)
-    h = hashlib.sha1(marshal.dumps(function.__code__))
+    h = hashlib.sha1(_code_text(function.__code__).encode())
     h.update(repr(sorted(getattr(function, "__hydrosleigh_jit__", _NJIT_OPTIONS).items())).encode())
     for name in function.__code__.co_names:
         value = function.__globals__.get(name)
