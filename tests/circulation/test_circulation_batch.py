@@ -138,9 +138,9 @@ def test_circulation_kernel_agrees_across_engines(kernel, names, lead):
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         reference = _tuple(kernel(*lead, *args))
     fast = compiled(kernel)
-    for k, (got, want) in enumerate(zip(_tuple(fast(*lead, *args)), reference, strict=True)):
-        assert_agree(got, want, f"{kernel.__name__}[{k}] numba on arrays")
-    for i in range(0, args[0].size, 3):
+    # numba's engine for circulation is the scalar loop data_rows: each kernel is compiled on scalars there,
+    # never on arrays (an array signature would be test-only and costs up to 40 s of compilation per kernel)
+    for i in range(args[0].size):
         for k, (got, want) in enumerate(zip(_tuple(fast(*lead, *(a[i] for a in args))), reference, strict=True)):
             assert_agree(got, want[i], f"{kernel.__name__}[{k}] numba on scalars, case {i}")
 
@@ -155,9 +155,7 @@ def test_quadrature_kernels_agree_across_engines():
         p = [P[n][rows] for n in PRM]
         args = (*p, p[3], p[3] + 2.0 * np.pi, 64, kd.NODES, kd.WEIGHTS)
         reference = kd.path_integral(periodic, *args)
-        for k, got in enumerate(compiled(kd.path_integral)(periodic, *args)):
-            assert_agree(got, reference[k], f"path_integral {motion}")
-        for i in range(rows.size):
+        for i in range(rows.size):  # on scalars, as data_rows calls it (see above)
             scalar = compiled(kd.path_integral)(periodic, *(a[i] for a in p), p[3][i], p[3][i] + 2.0 * np.pi, 64,
                                                 kd.NODES, kd.WEIGHTS)
             assert_agree(scalar, np.array(reference)[:, i], f"path_integral {motion} scalar {i}")
@@ -166,8 +164,9 @@ def test_quadrature_kernels_agree_across_engines():
     for sign in (-1.0, 1.0):
         with np.errstate(divide="ignore", invalid="ignore"):
             reference = kd.asymptotic_centre(sign, *p, 128, kd.NODES, kd.WEIGHTS)
-        for k, got in enumerate(compiled(kd.asymptotic_centre)(sign, *p, 128, kd.NODES, kd.WEIGHTS)):
-            assert_agree(got, reference[k], f"asymptotic_centre {sign}")
+        for i in range(rows.size):
+            got = compiled(kd.asymptotic_centre)(sign, *(a[i] for a in p), 128, kd.NODES, kd.WEIGHTS)
+            assert_agree(got, np.array(reference)[:, i], f"asymptotic_centre {sign} scalar {i}")
 
 
 def _batch(engine):
