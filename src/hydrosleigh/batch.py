@@ -31,6 +31,7 @@ from ._validate import time_grid
 from .errors import HydrosleighError
 from .kernels import sleigh as ks
 from .kernels.positions import panel_width
+from .sleigh import PlanarInertia, PlanarSleigh
 from .sleigh import validation as v
 from .sleigh.asymptotics import ASYMPTOTIC_NAMES, check_scale
 from .sleigh.centres import limit_centres
@@ -357,8 +358,9 @@ def asymptotics(inertias, omega0=None, v10=None, phi0=0.0, x0=0.0, y0=0.0, *, en
 def warm_cache() -> float:
     """Compile every kernel of the numba engine (or load it from numba's on-disk cache) by running each batch
     path once on a few cases: asymptotics with and without initial data and with circulation, trajectories on
-    a uniform and on a general grid. Run once after installing (``hydrosleigh warm-cache``) so that the first
-    compiled call of a session loads the cache instead of compiling (about 20 s on a shared 2-core machine).
+    a uniform and on a general grid, and one sleigh's trajectory on both grids. Run once after installing
+    (``hydrosleigh warm-cache``) so that the first compiled call of a session loads the cache instead of
+    compiling (about 20 s on a shared 2-core machine).
     Returns the seconds it took.
 
     Raises
@@ -378,4 +380,7 @@ def warm_cache() -> float:
     asymptotics(inertias, omega0, v10, engine="numba", circulation=0.1)
     trajectories(inertias, omega0, v10, np.linspace(-2.0, 2.0, 21), engine="numba")
     trajectories(inertias, omega0, v10, np.array([-3.0, -0.5, 0.0, 0.25, 4.0]), engine="numba")
+    sleigh = PlanarSleigh(PlanarInertia.from_matrix(inertias[0]))  # the single-case path writes into strided views
+    sleigh.trajectory(0.3, -1.0, np.linspace(-2.0, 2.0, 21), engine="numba")
+    sleigh.trajectory(0.3, -1.0, np.array([-3.0, -0.5, 0.0, 0.25, 4.0]), engine="numba")
     return time.perf_counter() - started

@@ -252,7 +252,9 @@ def exact_fields(sol, t, x0: float = 0.0, y0: float = 0.0, engine: str = "auto")
     m = t.size
     inertia, n = sol.inertia, sol.inertia.normalised
     physical = (inertia.J, inertia.L2, inertia.M, math.sqrt(inertia.normalised_constants[0]) * n.scale)
-    xi, position, momenta = np.zeros((m, 3)), np.empty((m, 2)), np.empty((m, 4))
+    # column-major: each field is a contiguous column, so that the compiled loop writes into C-contiguous views
+    # and the single case uses the batch path's compiled signature (a strided one would be compiled again)
+    xi, position, momenta = np.zeros((m, 3), order="F"), np.empty((m, 2), order="F"), np.empty((m, 4), order="F")
     if sol.regime != Regime.TRANSITION:
         phi, position[:, 0], position[:, 1] = ks.uniform_motion(sol.omega0, sol.v10, t, sol.phi0, x0, y0)
         xi[:, 0], xi[:, 1] = sol.omega0, sol.v10
