@@ -45,7 +45,9 @@ def interleaved(functions: dict, rounds: int, budget: float = 20.0) -> dict:
 def planar_rhs(inertia):
     """The reduced equations (eq. (16) of the reference paper) and the reconstruction
     (eq. (17)) on the 5-state ``(omega, v1, phi, x, y)``, in plain floats."""
-    J, L1, L2, M, Z, D = inertia.J, inertia.L1, inertia.L2, inertia.M, inertia.Z, inertia.D
+    # float(): the same Python floats whatever type a revision's PlanarInertia returns (NumPy scalars made the
+    # same right-hand side 1.6x slower in round 1's tree, and the baseline must not depend on the tree timed)
+    J, L1, L2, M, Z, D = (float(getattr(inertia, name)) for name in ("J", "L1", "L2", "M", "Z", "D"))
     cos, sin = math.cos, math.sin
 
     def rhs(_t, s):
