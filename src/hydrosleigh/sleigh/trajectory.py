@@ -127,6 +127,8 @@ def _states(sol: SolutionArrays, t: np.ndarray, engine: str):
             for full, values in zip(state, part, strict=True):
                 full[rows] = values
         return state
+    if single_path.applicable(sol, t):  # one solution on an equally spaced grid: the closed forms past T_CUT
+        return single_path.single_states(sol, t, None)[0]
     return _numpy_states(sol, t)
 
 
