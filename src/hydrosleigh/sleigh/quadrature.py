@@ -65,9 +65,11 @@ class Integrand:
 
     def __init__(self, sigma_c1, alpha, offset_phi, line, beta, sigma_c2):
         values = (sigma_c1, alpha, offset_phi, line, beta, sigma_c2)
-        if all(isinstance(a, float | bool) for a in values):  # one solution: floats broadcast as they are
+        # one solution: floats broadcast as they are (tested one by one: a generator costs more than the test)
+        if (isinstance(line, bool) and isinstance(sigma_c1, float) and isinstance(alpha, float)
+                and isinstance(offset_phi, float) and isinstance(beta, float) and isinstance(sigma_c2, float)):
             self.args, self.any_line = values, bool(line)
-            self.widths = np.array([kp.panel_width(alpha, sigma_c1)])
+            self.widths = np.full(1, kp.panel_width(alpha, sigma_c1))
             return
         k3 = lambda a: np.reshape(a, (-1, 1, 1))  # noqa: E731 - (n,) parameters against (n, P, K) nodes
         self.args = tuple(k3(a) for a in values)

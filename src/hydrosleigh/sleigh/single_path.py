@@ -27,8 +27,12 @@ def applicable(sol, t: np.ndarray) -> bool:
 
 def _equally_spaced(t: np.ndarray) -> bool:
     m = t.size
-    step = (t[-1] - t[0]) / (m - 1)
-    return float(np.max(np.abs(t[0] + np.arange(m) * step - t))) <= kp.GRID_RTOL * max(abs(t[0]), abs(t[-1]))
+    first, last = float(t[0]), float(t[-1])
+    deviation = np.arange(m, dtype=np.float64)
+    deviation *= (last - first) / (m - 1)
+    deviation += first
+    deviation -= t
+    return max(-float(deviation.min()), float(deviation.max())) <= kp.GRID_RTOL * max(abs(first), abs(last))
 
 
 def _composite(integrand, lo: float, hi: float, width: float) -> np.ndarray:
@@ -72,10 +76,12 @@ def _drift(sol, t, T, constants):
     integrand = q.Integrand(sigma_c1, alpha, offset_phi, False, beta, sigma_c2)
     width = float(integrand.widths[0])
     tau_c = min(max(tau0, -window), window)
-    inside = np.flatnonzero(np.abs(T) <= window)
+    # T increases along the grid (A > 0): the samples with |T| <= window are one run, found by bisection
+    before, after = int(T.searchsorted(-window)), int(T.searchsorted(window, side="right"))
+    inside = after - before
     drift = np.empty((2, T.size))
-    if inside.size >= 2:
-        first, last = int(inside[0]), int(inside[-1])
+    if inside >= 2:
+        first, last = before, after - 1
         lo, hi = float(T[first]), float(T[last])
         intervals = last - first
         step_T = A * ((t[last] - t[first]) / intervals)  # not (hi - lo): A t may be below an ulp of tau0
@@ -88,10 +94,9 @@ def _drift(sol, t, T, constants):
         drift[:, first:last + 1] = run
         start, start_value, end, end_value = lo, run[:, 0], hi, run[:, -1]
     else:
-        if inside.size == 1:
-            drift[:, inside[0]] = _composite(integrand, tau_c, float(T[inside[0]]), width)
+        if inside == 1:
+            drift[:, before] = _composite(integrand, tau_c, float(T[before]), width)
         start, start_value, end, end_value = tau_c, np.zeros(2), tau_c, np.zeros(2)
-    before, after = int(np.searchsorted(T, -window)), int(np.searchsorted(T, window, side="right"))
     if before:
         drift[:, :before] = (start_value + _composite(integrand, start, -window, width))[:, None]
     if after < T.size:
