@@ -55,8 +55,35 @@ def main(which: list[str]) -> dict:
         for engine in ("numpy", "numba"):
             out[f"batch.asymptotics(engine={engine!r}), 1e6 records"] = median_time(
                 lambda e=engine: batch.asymptotics(tensors, engine=e), 5)
+    if "eps" in which:
+        out.update(_eps_rows())
+    if "added" in which:
+        out.update(_added_rows())
     return out
 
 
+def _eps_rows() -> dict:
+    """``batch_eps.integrate_many`` of bench_batch_eps.py's 100 underwater sleighs, projected and not."""
+    from bench_batch_eps import _problem
+
+    from hydrosleigh.batch_eps import integrate_many
+
+    systems, xi0 = _problem()
+    t = np.linspace(0.0, 10.0, 101)
+    return {f"batch_eps.integrate_many(project={p}), 100 se(3) systems": median_time(
+        lambda p=p: integrate_many(systems, xi0, t, rtol=1e-10, atol=1e-12, project=p), 3) for p in (True, False)}
+
+
+def _added_rows() -> dict:
+    """``added_inertia`` (boundary integral, adaptive) of bench_added_inertia.py's three shapes."""
+    from hydrosleigh.inertia.added import added_inertia
+    from hydrosleigh.shapes import Ellipse, Naca4, Polygon
+
+    shapes = {"ellipse": Ellipse((2.0, 1.0), (0.3, -0.5), 0.7),
+              "square": Polygon([(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)]), "NACA 0012": Naca4("0012")}
+    return {f"added_inertia({name}, boundary integral)": median_time(
+        lambda s=shape: added_inertia(s, method="boundary-integral"), 3) for name, shape in shapes.items()}
+
+
 if __name__ == "__main__":
-    print(json.dumps(main(sys.argv[1:] or ["single", "batch", "asymptotics"])))
+    print(json.dumps(main(sys.argv[1:] or ["single", "batch", "asymptotics", "eps", "added"])))

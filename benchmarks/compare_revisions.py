@@ -1,7 +1,7 @@
 """Issue 9's rows for two revisions side by side: the same rows, the same machine, alternating processes.
 
 Run: ``PYTHONPATH=src python benchmarks/compare_revisions.py [--before REV] [--rounds N] [--only single batch
-asymptotics]`` from a git checkout. ``REV`` (default :data:`BEFORE`, the last commit before the restructuring
+asymptotics eps added]`` from a git checkout. ``REV`` (default :data:`BEFORE`, the last commit before the restructuring
 of issue 9) is exported with ``git archive`` into a temporary folder; each round runs ``_revision_rows.py``
 once against that tree and once against this one, in fresh processes, alternating, so that both see the same
 load. Each row's time is the median over the rounds; the ratio column is before / now (above 1: faster now),
@@ -61,7 +61,7 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--before", default=BEFORE)
     parser.add_argument("--rounds", type=int, default=3)
-    parser.add_argument("--only", nargs="*", default=["single", "batch", "asymptotics"])
+    parser.add_argument("--only", nargs="*", default=["single", "batch", "asymptotics", "eps", "added"])
     arguments = parser.parse_args()
     with tempfile.TemporaryDirectory() as folder:
         old_source = export(arguments.before, Path(folder))
