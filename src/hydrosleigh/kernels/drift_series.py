@@ -50,8 +50,8 @@ import numpy as np
 from ._jit import every, jit
 
 __all__ = ["Z_HALF", "MAX_TERMS", "TAIL_STARTS", "TAIL_TERMS", "TAIL_RTOL", "TAIL_GROWTH", "TERM_TOLERANCE",
-           "LARGEST_TERM", "z_of", "next_coefficient", "tail_coefficients", "tail_reach", "terms_at", "series_at",
-           "tail_drift", "limit_sums", "tail_buffer"]
+           "LARGEST_TERM", "z_of", "recurrence_factors", "next_coefficient", "tail_coefficients", "tail_reach",
+           "terms_at", "series_at", "tail_drift", "limit_sums", "tail_buffer"]
 
 Z_HALF = math.sqrt(2.0) - 1.0  # z at T = 0 (u = 1): the whole half-line is |z| <= Z_HALF
 MAX_TERMS = 160  # terms of the whole-half-line sums at most
@@ -71,12 +71,21 @@ def z_of(u):
 
 
 @jit
-def next_coefficient(k, c, alpha, g1, g2, g3, g4):
-    """``gamma_k`` from ``gamma_{k-1} .. gamma_{k-4}`` (``g1 .. g4``) by the module's recurrence (``k >= 1``)."""
+def recurrence_factors(c, alpha):
+    """The factors of :func:`next_coefficient` that do not depend on ``k``: ``(i alpha, 4 i c, 6 i alpha,
+    alpha^2)`` (computed once per solution: on arrays each is a pass over the data)."""
     ia = 1j * alpha
+    return ia, 4j * c, 6.0 * ia, alpha * alpha
+
+
+@jit
+def next_coefficient(k, factors, g1, g2, g3, g4):
+    """``gamma_k`` from ``gamma_{k-1} .. gamma_{k-4}`` (``g1 .. g4``) by the module's recurrence (``k >= 1``),
+    with ``factors`` from :func:`recurrence_factors`."""
+    ia, four_ic, six_ia, alpha2 = factors
     source = -4.0 if k == 1 else (4.0 if k == 3 else 0.0)
-    inverse = (-k - ia) * (1.0 / (k * k + alpha * alpha))  # 1 / (i alpha - k) without a complex division
-    return (source - 4j * c * (g1 - g3) + 6.0 * ia * g2 - (ia + (k - 4.0)) * g4) * inverse
+    inverse = (-k - ia) * (1.0 / (k * k + alpha2))  # 1 / (i alpha - k) without a complex division
+    return (source - four_ic * (g1 - g3) + six_ia * g2 - (ia + (k - 4.0)) * g4) * inverse
 
 
 @jit
@@ -88,8 +97,9 @@ def _fill_tail(c, alpha, z0, gamma):
     first = 0.0
     power = 1.0
     small = 0
+    factors = recurrence_factors(c, alpha)
     for k in range(1, gamma.size):
-        g = next_coefficient(k, c, alpha, g1, g2, g3, g4)
+        g = next_coefficient(k, factors, g1, g2, g3, g4)
         gamma[k] = g
         g1, g2, g3, g4 = g, g1, g2, g3
         power *= z0
@@ -163,8 +173,9 @@ def limit_sums(c, alpha, z_signed):
     power, power_z = Z_HALF + 0.0 * zero.real, z_signed + 0.0 * zero.real
     converged = zero.real > 0.0
     largest = 0.0 * zero.real
+    factors = recurrence_factors(c, alpha)
     for k in range(1, MAX_TERMS + 1):
-        g = next_coefficient(k, c, alpha, g1, g2, g3, g4)
+        g = next_coefficient(k, factors, g1, g2, g3, g4)
         g1, g2, g3, g4 = g, g1, g2, g3
         if k % 2 == 1:
             odd = odd + g * power
