@@ -170,7 +170,7 @@ def limit_sums(c, alpha, z_signed):
     zero = 0.0j * (c + alpha + z_signed)
     g1, g2, g3, g4 = zero, zero, zero, zero
     odd, at_z = zero, zero
-    power, power_z = Z_HALF + 0.0 * zero.real, z_signed + 0.0 * zero.real
+    power, power_z = Z_HALF, z_signed + 0.0 * zero.real  # Z_HALF^k is the same for every solution: a float
     converged = zero.real > 0.0
     largest = 0.0 * zero.real
     factors = recurrence_factors(c, alpha)
