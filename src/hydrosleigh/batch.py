@@ -267,9 +267,24 @@ ASYMPTOTIC_FIELDS = (
     "center_point_y", "center_distance", "turning_angle", "loops", "limit_rotation", "past_rotation",
     "stability_rate", "has_invariant_measure",
 )
-_FIELD_DTYPES = {"limit_rotation": np.int8, "has_invariant_measure": np.bool_}
 INITIAL_FIELDS = ("energy", "A", "sigma", "time_shift", "regime", "past_center_x", "past_center_y",
                   "limit_center_x", "limit_center_y")
+
+
+def _asymptotic_buffer(n: int) -> tuple[list, np.ndarray]:
+    """The 20 ``(n,)`` arrays that :func:`hydrosleigh.sleigh.validation.tensors` fills (``J .. Z``, then the
+    fields of :data:`~hydrosleigh.sleigh.asymptotics.ASYMPTOTIC_NAMES`), as rows of one float64 block and one
+    int8 block (whose second row is left for ``past_rotation``).
+
+    One block of ``8 n`` bytes per row is mapped afresh (in huge pages where the system allows) on every call,
+    whatever the allocator kept from the previous one: about 10 times fewer page faults than 20 separate
+    arrays, and rows whose addresses differ modulo the page size, so the compiled loop's 20 store streams do
+    not compete for the same cache sets."""
+    floats, codes = np.empty((18, n)), np.empty((3, n), dtype=np.int8)
+    rows = iter(floats)
+    names = (*v.NormalisedTensors.NAMES, *ASYMPTOTIC_NAMES)
+    special = {"limit_rotation": codes[0], "has_invariant_measure": codes[2].view(np.bool_)}
+    return [special[name] if name in special else next(rows) for name in names], codes
 
 
 def asymptotics(inertias, omega0=None, v10=None, phi0=0.0, x0=0.0, y0=0.0, *, engine: str = "auto",
@@ -290,6 +305,9 @@ def asymptotics(inertias, omega0=None, v10=None, phi0=0.0, x0=0.0, y0=0.0, *, en
 
     ``engine``: the backend (:func:`hydrosleigh.sleigh.engine.select_engine`, work ``n``).
 
+    The float fields at unit scale are rows of one ``(18, n)`` array and the int8/bool ones of one ``(3, n)``
+    array (:func:`_asymptotic_buffer`): a field kept alone keeps its block alive (``.copy()`` it to free the rest).
+
     ``circulation``, ``density``, ``conformal_center`` (scalars, ``(n,)`` and ``(n, 2)`` arrays, broadcast
     with the rest): the sleigh with circulation, adding the fields of
     :func:`hydrosleigh.models.circulation_batch.with_circulation` (at ``kappa c1 = 0`` every other field is
@@ -305,10 +323,7 @@ def asymptotics(inertias, omega0=None, v10=None, phi0=0.0, x0=0.0, y0=0.0, *, en
     f = v.flat_tensors(inertias)
     n = f.shape[0]
     engine = select_engine(engine, n)
-    # separate arrays, not one (20, n) block: each fits under malloc's mmap threshold and is reused from call to
-    # call, where one large block is fresh memory (page faults) every time
-    buffer = [np.empty(n, dtype=_FIELD_DTYPES.get(name, np.float64)) for name in (*v.NormalisedTensors.NAMES,
-                                                                               *ASYMPTOTIC_NAMES)]
+    buffer, codes = _asymptotic_buffer(n)
     values = buffer[6:]
 
     def per_block(block, t):
@@ -333,7 +348,7 @@ def asymptotics(inertias, omega0=None, v10=None, phi0=0.0, x0=0.0, y0=0.0, *, en
     out["center_point_x"] = np.zeros(n)  # zero pages: only the NaN rows are written
     out["center_point_x"][np.isnan(fields["center_y"])] = np.nan
     out["limit_rotation"] = fields["limit_rotation"]
-    out["past_rotation"] = -out["limit_rotation"]
+    out["past_rotation"] = np.negative(out["limit_rotation"], out=codes[1])
     out["has_invariant_measure"] = fields["has_invariant_measure"]
     out = {name: out[name] for name in ASYMPTOTIC_FIELDS}
     if omega0 is None:

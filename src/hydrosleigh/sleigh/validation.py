@@ -95,9 +95,13 @@ class NormalisedTensors:
         self.scale = np.broadcast_to(1.0, (n,))  # read-only ones until a block needs another scale
         self.unit = True
 
-    def fill(self, columns: np.ndarray, block: slice) -> None:
-        """Normalise the rows whose entries are the rows of ``columns`` ``(9, b)`` into ``block``."""
-        J, M, N = columns[0], columns[4], columns[8]
+    def fill(self, rows: np.ndarray, block: slice) -> None:
+        """Normalise the ``(b, 9)`` entries ``rows`` into ``block``: the diagonal is copied first, and checked
+        against the band of unit scale where it is contiguous."""
+        J, M, N = self.J[block], self.M[block], self.N[block]
+        np.copyto(J, rows[:, 0])
+        np.copyto(M, rows[:, 4])
+        np.copyto(N, rows[:, 8])
         if not (min(J.min(), M.min(), N.min()) >= 2.0**-64 and max(J.max(), M.max(), N.max()) <= 2.0**64):
             diagonal = np.maximum(np.maximum(J, M), N)
             if not (diagonal.min() >= 2.0**-64 and diagonal.max() <= 2.0**64):  # else the scale is 1 throughout
@@ -106,11 +110,13 @@ class NormalisedTensors:
                     self.scale = np.ones(len(self))
                 self.scale[block] = scale
                 self.unit = False
-                columns = columns / scale
-        self.J[block], self.M[block], self.N[block] = columns[0], columns[4], columns[8]
-        np.multiply(columns[2] + columns[6], 0.5, out=self.L1[block])  # the sums in cache, one write each
-        np.multiply(columns[1] + columns[3], -0.5, out=self.L2[block])
-        np.multiply(columns[5] + columns[7], 0.5, out=self.Z[block])
+                rows = rows / scale[:, None]
+                J /= scale
+                M /= scale
+                N /= scale
+        np.multiply(rows[:, 2] + rows[:, 6], 0.5, out=self.L1[block])
+        np.multiply(rows[:, 1] + rows[:, 3], -0.5, out=self.L2[block])
+        np.multiply(rows[:, 5] + rows[:, 7], 0.5, out=self.Z[block])
 
     def __len__(self) -> int:
         return self.J.shape[0]
@@ -143,18 +149,18 @@ def _reject(bad: np.ndarray, start: int, message: str) -> None:
         raise InertiaError(message.format(start + int(np.argmax(bad))))
 
 
-def check_entries(columns: np.ndarray, start: int = 0) -> None:
-    """Finite, at most ``MAX_MAGNITUDE``, and symmetric to ``1e-10`` of the row's largest entry; ``columns``
-    ``(9, b)`` holds the entries of ``b`` rows (row ``j`` of the block is ``columns[:, j]``)."""
-    high, low = float(columns.max()), float(columns.min())
+def check_entries(rows: np.ndarray, start: int = 0) -> None:
+    """Finite, at most ``MAX_MAGNITUDE``, and symmetric to ``1e-10`` of the row's largest entry; ``rows``
+    ``(b, 9)`` holds the entries of ``b`` tensors, the first with index ``start``."""
+    high, low = float(rows.max()), float(rows.min())
     if not (low >= -MAX_MAGNITUDE and high <= MAX_MAGNITUDE):  # a NaN, an infinity or a large entry: find the row
-        _reject(~np.isfinite(columns).all(axis=0), start, "inertias[{}] must be finite")
-        _reject((np.abs(columns) > MAX_MAGNITUDE).any(axis=0), start, "inertias[{}] " + TOO_LARGE)
-    lower, upper = columns[_LOWER], columns[_UPPER]
+        _reject(~np.isfinite(rows).all(axis=1), start, "inertias[{}] must be finite")
+        _reject((np.abs(rows) > MAX_MAGNITUDE).any(axis=1), start, "inertias[{}] " + TOO_LARGE)
+    lower, upper = rows[:, _LOWER], rows[:, _UPPER]
     if np.array_equal(lower, upper):
         return
-    asymmetry = np.abs(lower - upper).max(axis=0)
-    _reject(is_asymmetric(asymmetry, np.abs(columns).max(axis=0), SPD_RTOL), start, "inertias[{}] is not symmetric")
+    asymmetry = np.abs(lower - upper).max(axis=1)
+    _reject(is_asymmetric(asymmetry, np.abs(rows).max(axis=1), SPD_RTOL), start, "inertias[{}] is not symmetric")
 
 
 def check_definite(f: np.ndarray, start: int, J, M, N, D, E) -> None:
@@ -206,9 +212,8 @@ def tensors(inertias, engine: str = "numpy", per_block=None, buffer=None, fields
             return t
     for block in blocks(f.shape[0]):
         rows = f[block]
-        columns = np.ascontiguousarray(rows.T)  # one pass over the rows; every check reads contiguous columns
-        check_entries(columns, block.start)
-        t.fill(columns, block)
+        check_entries(rows, block.start)
+        t.fill(rows, block)
         J, L2, M = t.J[block], t.L2[block], t.M[block]
         if per_block is not None:
             D, E = per_block(block, t)
