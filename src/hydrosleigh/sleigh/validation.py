@@ -20,7 +20,7 @@ from ..kernels.sleigh import line_energy, reduced_determinant, store_asymptotic_
 __all__ = ["NormalisedTensors", "per_case", "tensors"]
 
 SPD_RTOL = 1e-10  # as hydrosleigh._validate.symmetric_positive_definite
-BLOCK = 4096  # rows per block: temporaries stay in cache
+BLOCK = 4096  # rows per block: temporaries stay in cache (8192 and 16384 measured no faster)
 _LOWER, _UPPER = [3, 6, 7], [1, 2, 5]  # flat indices of the entries below and above the diagonal
 TINY = 2.2250738585072014e-308
 OK, DOUBTFUL = 0, 1  # statuses of tensor_rows
@@ -96,8 +96,7 @@ class NormalisedTensors:
         self.unit = True
 
     def fill(self, rows: np.ndarray, block: slice) -> None:
-        """Normalise the ``(b, 9)`` entries ``rows`` into ``block``: the diagonal is copied first, and checked
-        against the band of unit scale where it is contiguous."""
+        """Normalise the ``(b, 9)`` entries ``rows`` into ``block``."""
         J, M, N = self.J[block], self.M[block], self.N[block]
         np.copyto(J, rows[:, 0])
         np.copyto(M, rows[:, 4])
@@ -149,6 +148,15 @@ def _reject(bad: np.ndarray, start: int, message: str) -> None:
         raise InertiaError(message.format(start + int(np.argmax(bad))))
 
 
+def _exactly_symmetric(rows: np.ndarray) -> bool:
+    """Whether every entry below the diagonal equals its mirror (one reused mask, no gathered copies)."""
+    differs = np.empty(rows.shape[0], dtype=np.bool_)
+    for lower, upper in zip(_LOWER, _UPPER, strict=True):
+        if np.not_equal(rows[:, lower], rows[:, upper], out=differs).any():
+            return False
+    return True
+
+
 def check_entries(rows: np.ndarray, start: int = 0) -> None:
     """Finite, at most ``MAX_MAGNITUDE``, and symmetric to ``1e-10`` of the row's largest entry; ``rows``
     ``(b, 9)`` holds the entries of ``b`` tensors, the first with index ``start``."""
@@ -156,10 +164,9 @@ def check_entries(rows: np.ndarray, start: int = 0) -> None:
     if not (low >= -MAX_MAGNITUDE and high <= MAX_MAGNITUDE):  # a NaN, an infinity or a large entry: find the row
         _reject(~np.isfinite(rows).all(axis=1), start, "inertias[{}] must be finite")
         _reject((np.abs(rows) > MAX_MAGNITUDE).any(axis=1), start, "inertias[{}] " + TOO_LARGE)
-    lower, upper = rows[:, _LOWER], rows[:, _UPPER]
-    if np.array_equal(lower, upper):
+    if _exactly_symmetric(rows):
         return
-    asymmetry = np.abs(lower - upper).max(axis=1)
+    asymmetry = np.abs(rows[:, _LOWER] - rows[:, _UPPER]).max(axis=1)
     _reject(is_asymmetric(asymmetry, np.abs(rows).max(axis=1), SPD_RTOL), start, "inertias[{}] is not symmetric")
 
 
