@@ -17,6 +17,7 @@ import functools
 
 import numpy as np
 
+from .._threads import matmul
 from ..kernels import positions as kp
 
 __all__ = ["ANTIDERIVATIVE_T", "Integrand", "running_integral_general", "grid_plan", "running_integral_grid"]
@@ -100,7 +101,7 @@ def _panel_coefficients(integrand, lo, half, panels: int, extra=None):
     values = integrand(nodes)  # (2, n, P [+ 1], K)
     extra_values = values[:, :, panels, :] if extra is not None else None
     # one product gives the antiderivative's coefficients and, in the last column, its value at +1
-    flat = values[:, :, :panels, :].reshape(-1, K) @ _ANTIDERIVATIVE_TOTAL  # (2 n P, K + 2)
+    flat = matmul(values[:, :, :panels, :].reshape(-1, K), _ANTIDERIVATIVE_TOTAL)  # (2 n P, K + 2)
     flat = flat.reshape(2, n, panels, K + 2)
     flat *= half[None, :, None, None]
     coefficients = flat[..., :K + 1]
@@ -174,7 +175,7 @@ def running_integral_grid(integrand, T0, step_T, tau, m: int, group: int, split:
         at_samples = starts[:, :, ::split][:, :, :m]
     else:
         grid = np.empty((2, n, panels + 1, group))  # sample p * group + j at [p, j]; the last at [panels, 0]
-        np.matmul(coefficients, _group_basis_T(group), out=grid[:, :, :panels])
+        matmul(coefficients, _group_basis_T(group), out=grid[:, :, :panels])
         grid[:, :, :panels] += starts[:, :, :-1, None]
         grid[:, :, panels, 0] = starts[:, :, -1]
         at_samples = grid.reshape(2, n, -1)[:, :, :m]

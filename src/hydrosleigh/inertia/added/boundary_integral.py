@@ -37,10 +37,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..._threads import blas_threads
 from ...errors import HydrosleighError, InertiaError
 from ...shapes import PiecewiseBoundary, SmoothBoundary
 from ..transport import transport_planar
-from ._threads import blas_threads
 from .nystrom import Nodes, discretize, kress_log_weights, operators
 from .polygon import PolygonOutline, discretize_polygon
 
@@ -81,7 +81,7 @@ def solve_added_inertia(nodes: Nodes, density: float = 1.0, reference: complex =
     .. math:: m_{jk} = -\\rho \\sum_i w_i\\, \\phi_j(t_i)\\, g_k(t_i), \\qquad w_i = \\frac{2\\pi}{N}|z'(t_i)|,
 
     symmetrised (the asymmetry is at the level of the discretisation error). The dense products and the
-    LU run with ``blas_threads_limit`` BLAS threads (:func:`._threads.blas_threads`; default 1).
+    LU run with ``blas_threads_limit`` BLAS threads (:func:`hydrosleigh._threads.blas_threads`; default 1).
     """
     active = nodes.active
     double_layer, single_layer = operators(nodes)
@@ -332,7 +332,7 @@ def boundary_integral_added_inertia(boundary, density: float = 1.0, *, nodes: in
         non-finite tensor or one that is not positive semidefinite to the estimated accuracy always raises
         :class:`BoundaryIntegralError`.
     blas_threads : int, optional
-        BLAS threads for the dense solve (:mod:`._threads`; default ``HYDROSLEIGH_BLAS_THREADS`` or 1).
+        BLAS threads for the dense solve (:mod:`hydrosleigh._threads`; default ``HYDROSLEIGH_BLAS_THREADS`` or 1).
 
     The tensor is computed for the curve moved to its arc-length centroid and scaled to unit size, then
     scaled back and moved to the origin with :func:`hydrosleigh.inertia.transport.transport_planar`.

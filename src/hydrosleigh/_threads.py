@@ -1,4 +1,4 @@
-"""BLAS threads pinned around the dense boundary-integral solve.
+"""BLAS threads pinned around the dense boundary-integral solve and the quadrature's large products.
 
 On the small dense systems of the planar solver (a few thousand unknowns) OpenBLAS's threads cost more
 than they give, and on a shared machine they stall each other. :func:`blas_threads` limits the BLAS
@@ -15,20 +15,28 @@ them afterwards:
 The limit is process-wide while the block runs (BLAS calls of other threads meanwhile get it too). The
 default limit is 1; the environment variable ``HYDROSLEIGH_BLAS_THREADS`` changes it (a positive
 integer, or ``0`` to leave the libraries alone), and the solver's ``blas_threads`` argument overrides both.
+
+:func:`matmul` is ``numpy.matmul`` with that limit around the products OpenBLAS would split between threads
+(``m n k >= OPENBLAS_SPLIT``, its threshold): the NumPy engine's quadrature of the trajectories multiplies
+``(panels, 21)`` coefficients by ``(21, samples per panel)`` Legendre values, and on two shared cores the
+split product stalled 20-100 times (16-32 ms instead of 0.2 ms at 1e5 samples). Only the ctypes path is
+used there: threadpoolctl looks the libraries up at every call, which costs more than such a product.
 """
 
 from __future__ import annotations
 
 import contextlib
-import ctypes
 import functools
 import os
 
-from ...errors import HydrosleighError, OptionalDependencyError
+import numpy as np
 
-__all__ = ["blas_threads", "default_blas_threads"]
+from .errors import HydrosleighError, OptionalDependencyError
+
+__all__ = ["OPENBLAS_SPLIT", "blas_threads", "default_blas_threads", "matmul"]
 
 ENVIRONMENT = "HYDROSLEIGH_BLAS_THREADS"
+OPENBLAS_SPLIT = 65536 * 4  # m n k from which OpenBLAS's gemm uses more than one thread (GEMM_MULTITHREAD_THRESHOLD)
 _ENTRY_POINTS = tuple((f"{prefix}_get_num_threads{suffix}", f"{prefix}_set_num_threads{suffix}")
                       for prefix in ("openblas", "scipy_openblas") for suffix in ("", "64_"))
 
@@ -59,6 +67,8 @@ def _openblas_controls() -> tuple:
 
 @functools.cache
 def _library_controls(path: str):
+    import ctypes  # here, not at import: the sleigh's quadrature imports this module with the package
+
     try:
         library = ctypes.CDLL(path)
     except OSError:
@@ -102,9 +112,22 @@ def blas_threads(limit: int | None = None):
 @functools.cache
 def _threadpoolctl():
     """The optional threadpoolctl module, or None (looked up once)."""
-    from ..._optional import import_optional
+    from ._optional import import_optional
 
     try:
         return import_optional("threadpoolctl", extra="fast", purpose="limiting BLAS threads")
     except OptionalDependencyError:
         return None
+
+
+def matmul(a, b, out=None):
+    """``numpy.matmul(a, b, out=out)``, with at most :func:`default_blas_threads` BLAS threads when the product
+    is large enough for OpenBLAS to split it (``m n k >= OPENBLAS_SPLIT``, ``m`` counting every leading
+    axis of ``a``)."""
+    if a.size * (b.shape[-1] if b.ndim > 1 else 1) < OPENBLAS_SPLIT:
+        return np.matmul(a, b, out=out)
+    limit = default_blas_threads()
+    if limit == 0:
+        return np.matmul(a, b, out=out)
+    with _ctypes_limits(limit):
+        return np.matmul(a, b, out=out)

@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
+from hydrosleigh import _threads
+from hydrosleigh._threads import blas_threads, default_blas_threads
 from hydrosleigh.errors import HydrosleighError
-from hydrosleigh.inertia.added import _threads
-from hydrosleigh.inertia.added._threads import blas_threads, default_blas_threads
 
 
 def test_the_limit_holds_inside_the_block_and_is_restored_after(monkeypatch):
@@ -32,3 +32,32 @@ def test_zero_leaves_the_libraries_alone_and_bad_limits_are_named(monkeypatch):
         default_blas_threads()
     monkeypatch.delenv("HYDROSLEIGH_BLAS_THREADS")
     assert default_blas_threads() == 1
+
+
+def test_matmul_pins_only_the_products_openblas_would_split(monkeypatch):
+    """``_threads.matmul`` equals ``numpy.matmul`` bit for bit; the BLAS limit is set around a product of
+    ``m n k >= OPENBLAS_SPLIT`` and not around a smaller one."""
+    calls = []
+
+    class Recorder:
+        def __init__(self, limit):
+            calls.append(limit)
+
+        def __enter__(self):
+            return self
+
+        def __exit__(self, *exc):
+            return False
+
+    monkeypatch.setattr(_threads, "_ctypes_limits", Recorder)
+    rng = np.random.default_rng(3)
+    small = rng.normal(size=(2, 1, 8, 21)), rng.normal(size=(21, 30))
+    large = rng.normal(size=(2, 1, 40, 21)), rng.normal(size=(21, 2000))
+    for a, b in (small, large):
+        assert np.array_equal(_threads.matmul(a, b), np.matmul(a, b))
+    assert calls == [1]
+    out = np.empty((2, 1, 40, 2000))
+    assert _threads.matmul(*large, out=out) is out and np.array_equal(out, np.matmul(*large))
+    monkeypatch.setenv("HYDROSLEIGH_BLAS_THREADS", "0")
+    _threads.matmul(*large)
+    assert calls == [1, 1]
