@@ -20,7 +20,8 @@ from ..kernels.sleigh import line_energy, reduced_determinant, store_asymptotic_
 __all__ = ["NormalisedTensors", "per_case", "tensors"]
 
 SPD_RTOL = 1e-10  # as hydrosleigh._validate.symmetric_positive_definite
-BLOCK = 4096  # rows per block: temporaries stay in cache (8192 and 16384 measured no faster)
+BLOCK = 16384  # rows per block of the NumPy pass: temporaries stay in cache, few calls per row (10% less CPU than 4096)
+ORDER_BLOCK = 4096  # the unit of the errors' order (see tensors); BLOCK is a multiple of it
 _LOWER, _UPPER = [3, 6, 7], [1, 2, 5]  # flat indices of the entries below and above the diagonal
 TINY = 2.2250738585072014e-308
 OK, DOUBTFUL = 0, 1  # statuses of tensor_rows
@@ -138,9 +139,9 @@ def flat_tensors(inertias) -> np.ndarray:
     return np.ascontiguousarray(m).reshape(-1, 9)
 
 
-def blocks(n: int):
-    for start in range(0, n, BLOCK):
-        yield slice(start, min(start + BLOCK, n))
+def blocks(n: int, size: int = BLOCK, start: int = 0):
+    for first in range(start, n, size):
+        yield slice(first, min(first + size, n))
 
 
 def _reject(bad: np.ndarray, start: int, message: str) -> None:
@@ -201,6 +202,10 @@ def tensors(inertias, engine: str = "numpy", per_block=None, buffer=None, fields
     (:func:`tensor_field_rows`;
     rows that need the NumPy checks get them there from ``per_block``).
 
+    The NumPy pass checks blocks of :data:`BLOCK` rows; when one fails, its blocks of :data:`ORDER_BLOCK` rows
+    are checked in turn, so that the error is the one of the first such block (finite, magnitude, symmetry,
+    definiteness, in this order) whatever :data:`BLOCK` is.
+
     Raises
     ------
     InertiaError
@@ -218,16 +223,27 @@ def tensors(inertias, engine: str = "numpy", per_block=None, buffer=None, fields
         if not status.any():
             return t
     for block in blocks(f.shape[0]):
-        rows = f[block]
-        check_entries(rows, block.start)
-        t.fill(rows, block)
-        J, L2, M = t.J[block], t.L2[block], t.M[block]
-        if per_block is not None:
-            D, E = per_block(block, t)
-        else:
-            D, E = reduced_determinant(J, L2, M), line_energy(J, t.L1[block], L2, M, t.Z[block])
-        check_definite(rows, block.start, J, M, t.N[block], D, E)
+        try:
+            _check_block(f, t, block, per_block)
+        except InertiaError:  # name the fault that blocks of ORDER_BLOCK rows, checked in turn, find first
+            for part in blocks(block.stop, ORDER_BLOCK, block.start):
+                _check_block(f, t, part, None)
+            raise
     return t
+
+
+def _check_block(f: np.ndarray, t: NormalisedTensors, block: slice, per_block) -> None:
+    """The checks of the rows ``block`` in their order (entries, then definiteness), normalising them into
+    ``t`` on the way."""
+    rows = f[block]
+    check_entries(rows, block.start)
+    t.fill(rows, block)
+    J, L2, M = t.J[block], t.L2[block], t.M[block]
+    if per_block is not None:
+        D, E = per_block(block, t)
+    else:
+        D, E = reduced_determinant(J, L2, M), line_energy(J, t.L1[block], L2, M, t.Z[block])
+    check_definite(rows, block.start, J, M, t.N[block], D, E)
 
 
 def per_case(value, n: int, name: str) -> np.ndarray:

@@ -1,0 +1,93 @@
+"""The error of a batch with several bad tensors names the same row whatever the NumPy pass's block size, and
+the outputs of ``batch.asymptotics`` do not depend on how the rows are split into blocks."""
+
+import numpy as np
+import pytest
+
+from hydrosleigh import batch
+from hydrosleigh.errors import InertiaError
+from hydrosleigh.sleigh import PlanarInertia
+from hydrosleigh.sleigh import validation as v
+
+BASE = PlanarInertia(J=2.0, L1=0.4, L2=-0.3, M=3.0, N=4.0, Z=0.5).matrix
+ENGINES = ["numpy", pytest.param("numba", marks=pytest.mark.skipif(
+    not __import__("hydrosleigh.kernels._jit", fromlist=["numba_available"]).numba_available(),
+    reason="numba (the [fast] extra) is not installed"))]
+
+
+def _designs(n, seed=0):
+    rng = np.random.default_rng(seed)
+    noise = rng.uniform(0.9, 1.1, (n, 3, 3))
+    return BASE * 0.5 * (noise + noise.transpose(0, 2, 1))
+
+
+def _spoil(tensors, row, kind):
+    if kind == "nan":
+        tensors[row, 1, 2] = np.nan
+    elif kind == "large":
+        tensors[row, 2, 2] = 2e50
+    elif kind == "asymmetric":
+        tensors[row, 0, 1] += 1e-6
+    elif kind == "indefinite":
+        tensors[row] = np.diag([1.0, -1.0, 2.0])
+
+
+# (row, fault) pairs and the message expected: the first block of ORDER_BLOCK rows with a fault names it, by
+# kind in the order finite, magnitude, symmetry, definiteness (the order of the 4096-row blocks of round 2)
+CASES = [
+    (((100, "asymmetric"), (5000, "nan")), r"inertias\[100\] is not symmetric"),
+    (((100, "indefinite"), (5000, "asymmetric")), r"inertias\[100\] is not positive definite"),
+    (((4000, "indefinite"), (9000, "large")), r"inertias\[4000\] is not positive definite"),
+    (((4100, "asymmetric"), (5000, "nan")), r"inertias\[5000\] must be finite"),
+    (((12287, "large"), (12288, "indefinite")), r"inertias\[12287\] must be at most"),
+    (((16383, "indefinite"), (16384, "nan")), r"inertias\[16383\] is not positive definite"),
+    (((300, "indefinite"), (301, "nan")), r"inertias\[301\] must be finite"),
+]
+
+
+@pytest.mark.parametrize("engine", ENGINES)
+@pytest.mark.parametrize("faults, message", CASES)
+def test_first_faulty_block_names_the_error(engine, faults, message):
+    tensors = _designs(20_000)
+    for row, kind in faults:
+        _spoil(tensors, row, kind)
+    with pytest.raises(InertiaError, match=message):
+        batch.asymptotics(tensors, engine=engine)
+
+
+def test_error_does_not_depend_on_the_block_size(monkeypatch):
+    tensors = _designs(20_000, seed=1)
+    _spoil(tensors, 4100, "asymmetric")
+    _spoil(tensors, 5000, "nan")
+    for size in (v.ORDER_BLOCK, 2 * v.ORDER_BLOCK, v.BLOCK):
+        monkeypatch.setattr(v, "BLOCK", size)
+        with pytest.raises(InertiaError, match=r"inertias\[5000\] must be finite"):
+            batch.asymptotics(tensors, engine="numpy")
+
+
+def test_fields_do_not_depend_on_the_block_size(monkeypatch):
+    tensors = _designs(10_000, seed=2)
+    tensors[::7, 1, 2] = tensors[::7, 2, 1] = 0.0  # Z = 0: the classical-like rows
+    tensors[5::11] *= 1e-30  # rows that are normalised by a power of two
+    want = batch.asymptotics(tensors, engine="numpy")
+    monkeypatch.setattr(v, "BLOCK", 1000)
+    got = batch.asymptotics(tensors, engine="numpy")
+    for name in batch.ASYMPTOTIC_FIELDS:
+        assert got[name].dtype == want[name].dtype, name
+        np.testing.assert_array_equal(got[name], want[name], err_msg=name)
+
+
+@pytest.mark.parametrize("engine", ENGINES)
+def test_fields_are_separate_rows(engine):
+    """The fields share two blocks (one allocation) but no two of them overlap, and writing into one leaves
+    the others as they were."""
+    out = batch.asymptotics(_designs(50, seed=3), engine=engine)
+    before = {name: value.copy() for name, value in out.items()}
+    out["alpha"][:] = 7.0
+    out["past_rotation"][:] = 0
+    for name, value in out.items():
+        if name not in ("alpha", "past_rotation"):
+            np.testing.assert_array_equal(value, before[name], err_msg=name)
+        assert value.shape == (50,) and value.flags.c_contiguous, name
+    assert out["has_invariant_measure"].dtype == np.bool_ and out["limit_rotation"].dtype == np.int8
+    assert out["past_rotation"].dtype == np.int8
