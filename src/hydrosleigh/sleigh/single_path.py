@@ -3,7 +3,8 @@ compiled loop (:func:`hydrosleigh.kernels.samples.grid_states`): closed forms at
 panel-per-samples quadrature only on the run of samples with ``|T| <= T_CUT``; beyond it C is frozen (its
 drift ``sech T`` is below 1e-17), so those samples cost the closed forms only. The same kernels, called on
 arrays. (The compiled loop also takes the drift beyond ``|T| = T0`` of a few from the series of
-:mod:`hydrosleigh.kernels.tail`; on arrays the panel quadrature is cheaper than the series' Horner passes.)
+:mod:`hydrosleigh.kernels.drift_series`; on arrays the panel quadrature is cheaper than the series' Horner
+passes.)
 """
 
 from __future__ import annotations
