@@ -180,4 +180,7 @@ def running_integral_grid(integrand, T0, step_T, tau, m: int, group: int, split:
         grid[:, :, panels, 0] = starts[:, :, -1]
         at_samples = grid.reshape(2, n, -1)[:, :, :m]
     at_tau = starts[:, np.arange(n), index] + part * (extra_values @ WEIGHTS)
-    return at_samples - at_tau[:, :, None]
+    if group == 1:
+        return at_samples - at_tau[:, :, None]
+    at_samples -= at_tau[:, :, None]  # in the grid, which is this call's own: no second (2, n, m) array
+    return at_samples

@@ -18,7 +18,9 @@ from ..kernels import reaction as kr
 from ..kernels import sleigh as ks
 from . import quadrature as q
 
-__all__ = ["applicable", "single_states"]
+__all__ = ["CHUNK", "applicable", "single_states"]
+
+CHUNK = 16384  # samples per pass of the closed forms (a dozen temporaries of 128 kB: the L2 cache)
 
 
 def applicable(sol, t: np.ndarray) -> bool:
@@ -46,28 +48,41 @@ def _composite(integrand, lo: float, hi: float, width: float) -> np.ndarray:
     return part * (integrand(nodes[None]) @ q.WEIGHTS).sum(axis=-1)[:, 0]
 
 
-def single_states(sol, t: np.ndarray, physical):
-    """``(omega, v1, phi, x, y)`` ``(1, m)`` each and ``k, p1, p2, lambda`` ``(4, m)`` (``physical = (J, L2, M,
-    sqrt D)``, or ``None`` for none) of the one solution ``sol`` on the equally spaced grid ``t``."""
+def single_states(sol, t: np.ndarray, physical, out=None, reaction_out=None):
+    """``(omega, v1, phi, x, y)`` ``(1, m)`` each and ``k, p1, p2, lambda`` (four ``(m,)``; ``physical = (J, L2,
+    M, sqrt D)``, or ``None`` for none) of the one solution ``sol`` on the equally spaced grid ``t``, written
+    into ``out`` (five ``(m,)`` arrays) and ``reaction_out`` (four) when given.
+
+    The closed forms run over blocks of :data:`CHUNK` samples, whose temporaries stay in the cache (on a
+    million samples each NumPy pass over fresh memory costs more than its arithmetic)."""
     A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0 = (float(a[0]) for a in sol.arrays())
     sigma_c1, sigma_c2 = sigma * c1, sigma * c2
     offset_phi = ks.heading_offset(tau0, sigma_c1, alpha, phi0)
+    m = t.size
+    omega, v1, phi, x, y = [np.empty(m) for _ in range(5)] if out is None else out
+    if physical is not None and reaction_out is None:
+        reaction_out = [np.empty(m) for _ in range(4)]
     T = A * t + tau0
-    phi, sech = ks.heading(T, sigma_c1, alpha, offset_phi)
-    tanh = np.tanh(T)
-    u_omega, u_v1 = ks.unit_velocities(alpha, beta, sigma_c1, sigma_c2, tanh, sech)
-    reaction = None
-    if physical is not None:
-        J, L2, M, root_D = physical
-        reaction = (*kr.blade_momenta(J, L2, M, A, sigma, root_D, u_omega, u_v1, sech),
-                    kr.blade_reaction(L2, M, A, sigma, root_D, u_omega, u_v1, tanh, sech))
-    cos_phi, sin_phi = np.cos(phi), np.sin(phi)
+    for start in range(0, m, CHUNK):
+        rows = slice(start, start + CHUNK)
+        phi[rows], sech = ks.heading(T[rows], sigma_c1, alpha, offset_phi)
+        tanh = np.tanh(T[rows])
+        u_omega, u_v1 = ks.unit_velocities(alpha, beta, sigma_c1, sigma_c2, tanh, sech)
+        np.multiply(A, u_omega, out=omega[rows])
+        np.multiply(A, u_v1, out=v1[rows])
+        if physical is not None:
+            J, L2, M, root_D = physical
+            k, p1, p2 = kr.blade_momenta(J, L2, M, A, sigma, root_D, u_omega, u_v1, sech)
+            reaction_out[0][rows], reaction_out[1][rows], reaction_out[2][rows] = k, p1, p2
+            reaction_out[3][rows] = kr.blade_reaction(L2, M, A, sigma, root_D, u_omega, u_v1, tanh, sech)
     drift = _drift(sol, t, T, (A, tau0, alpha, beta, sigma_c1, sigma_c2, offset_phi))
     offset, scale = ks.point_c(sigma, Z, L1, D)
     cx0, cy0 = ks.body_point(x0, y0, phi0, offset)
-    x, y = ks.body_point_cs(scale * drift[0] + cx0, scale * drift[1] + cy0, cos_phi, sin_phi, -offset)
-    state = [A * u_omega, A * u_v1, phi, x, y]
-    return [a[None, :] for a in state], reaction
+    for start in range(0, m, CHUNK):
+        rows = slice(start, start + CHUNK)
+        x[rows], y[rows] = ks.body_point_cs(scale * drift[0, rows] + cx0, scale * drift[1, rows] + cy0,
+                                            np.cos(phi[rows]), np.sin(phi[rows]), -offset)
+    return [a[None, :] for a in (omega, v1, phi, x, y)], reaction_out
 
 
 def _drift(sol, t, T, constants):

@@ -275,10 +275,14 @@ def exact_fields(sol, t, x0: float = 0.0, y0: float = 0.0, engine: str = "auto")
                 _near_classical_fix(record, t, state)
         return xi, momenta[:, :3], momenta[:, 3:], phi, position
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        if spaced and single_path.applicable(record, t):
-            state, reaction = single_path.single_states(record, t, physical)
-        else:
-            state, reaction = _states(record, t, "numpy"), _numpy_reaction(record, t, physical)
+        if spaced and single_path.applicable(record, t):  # straight into the arrays returned
+            phi = np.empty(m)
+            out = (xi[:, 0], xi[:, 1], phi, position[:, 0], position[:, 1])
+            state, _ = single_path.single_states(record, t, physical, out, [momenta[:, k] for k in range(4)])
+            if near_classical(sol.beta, sol.c2, n.Z, n.L1):
+                _near_classical_fix(record, t, state)
+            return xi, momenta[:, :3], momenta[:, 3:], phi, position
+        state, reaction = _states(record, t, "numpy"), _numpy_reaction(record, t, physical)
         if near_classical(sol.beta, sol.c2, n.Z, n.L1):
             _near_classical_fix(record, t, state)
     xi[:, 0], xi[:, 1], phi = state[0][0], state[1][0], state[2][0]
