@@ -91,3 +91,24 @@ def test_fields_are_separate_rows(engine):
         assert value.shape == (50,) and value.flags.c_contiguous, name
     assert out["has_invariant_measure"].dtype == np.bool_ and out["limit_rotation"].dtype == np.int8
     assert out["past_rotation"].dtype == np.int8
+
+
+def test_symmetric_rows_give_the_symmetrised_means_exactly():
+    """For exactly symmetric rows, :meth:`NormalisedTensors.fill` copies ``L1, -L2, Z`` instead of taking the
+    means ``(a + b) / 2``: the same bits, signed zeros and subnormals included, at every scale."""
+    rows = _designs(64, seed=4).reshape(-1, 9)
+    rows[:8, [1, 3]] = 0.0
+    rows[8:16, [1, 3]] = -0.0
+    rows[16:24, [2, 6]] = -0.0
+    rows[24:32, [5, 7]] = 5e-324
+    rows[32:40] *= 1e-40  # normalised by a power of two
+    rows[40:48, [1, 3]] = -1e-310
+    for symmetric in (True, False):
+        t = v.NormalisedTensors(64)
+        t.fill(rows, slice(0, 64), symmetric=symmetric)
+        got = np.array([getattr(t, name) for name in t.NAMES])
+        if symmetric:
+            fast = got
+        else:
+            np.testing.assert_array_equal(fast, got)
+            assert np.array_equal(np.signbit(fast), np.signbit(got))

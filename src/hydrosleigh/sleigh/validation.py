@@ -9,6 +9,8 @@ offending index. The tensors are returned divided by a power of two near their l
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from .._validate import MAX_MAGNITUDE, TOO_LARGE
@@ -96,13 +98,18 @@ class NormalisedTensors:
         self.scale = np.broadcast_to(1.0, (n,))  # read-only ones until a block needs another scale
         self.unit = True
 
-    def fill(self, rows: np.ndarray, block: slice) -> None:
-        """Normalise the ``(b, 9)`` entries ``rows`` into ``block``."""
+    def fill(self, rows: np.ndarray, block: slice, largest: float = math.inf, symmetric: bool = False) -> None:
+        """Normalise the ``(b, 9)`` entries ``rows`` into ``block``.
+
+        ``largest`` bounds the entries: with ``J >= 2^-64`` throughout and ``largest <= 2^64`` every row's
+        largest diagonal entry is in the band of unit scale without looking at ``M`` and ``N``. Exactly
+        ``symmetric`` rows give ``L1, -L2, Z`` as their entries themselves, which the symmetrising means
+        ``(a + a) / 2`` are exactly (no entry is large enough for ``a + a`` to overflow)."""
         J, M, N = self.J[block], self.M[block], self.N[block]
         np.copyto(J, rows[:, 0])
         np.copyto(M, rows[:, 4])
         np.copyto(N, rows[:, 8])
-        if not (min(J.min(), M.min(), N.min()) >= 2.0**-64 and max(J.max(), M.max(), N.max()) <= 2.0**64):
+        if not (largest <= 2.0**64 and J.min() >= 2.0**-64):
             diagonal = np.maximum(np.maximum(J, M), N)
             if not (diagonal.min() >= 2.0**-64 and diagonal.max() <= 2.0**64):  # else the scale is 1 throughout
                 scale = ks.power_of_two_scale(diagonal)
@@ -114,6 +121,11 @@ class NormalisedTensors:
                 J /= scale
                 M /= scale
                 N /= scale
+        if symmetric:
+            np.copyto(self.L1[block], rows[:, 2])
+            np.negative(rows[:, 1], out=self.L2[block])
+            np.copyto(self.Z[block], rows[:, 5])
+            return
         np.multiply(rows[:, 2] + rows[:, 6], 0.5, out=self.L1[block])
         np.multiply(rows[:, 1] + rows[:, 3], -0.5, out=self.L2[block])
         np.multiply(rows[:, 5] + rows[:, 7], 0.5, out=self.Z[block])
@@ -158,17 +170,19 @@ def _exactly_symmetric(rows: np.ndarray) -> bool:
     return True
 
 
-def check_entries(rows: np.ndarray, start: int = 0) -> None:
+def check_entries(rows: np.ndarray, start: int = 0) -> tuple[float, bool]:
     """Finite, at most ``MAX_MAGNITUDE``, and symmetric to ``1e-10`` of the row's largest entry; ``rows``
-    ``(b, 9)`` holds the entries of ``b`` tensors, the first with index ``start``."""
+    ``(b, 9)`` holds the entries of ``b`` tensors, the first with index ``start``. Returns the largest entry
+    and whether the rows are exactly symmetric (for :meth:`NormalisedTensors.fill`)."""
     high, low = float(rows.max()), float(rows.min())
     if not (low >= -MAX_MAGNITUDE and high <= MAX_MAGNITUDE):  # a NaN, an infinity or a large entry: find the row
         _reject(~np.isfinite(rows).all(axis=1), start, "inertias[{}] must be finite")
         _reject((np.abs(rows) > MAX_MAGNITUDE).any(axis=1), start, "inertias[{}] " + TOO_LARGE)
     if _exactly_symmetric(rows):
-        return
+        return high, True
     asymmetry = np.abs(rows[:, _LOWER] - rows[:, _UPPER]).max(axis=1)
     _reject(is_asymmetric(asymmetry, np.abs(rows).max(axis=1), SPD_RTOL), start, "inertias[{}] is not symmetric")
+    return high, False
 
 
 def check_definite(f: np.ndarray, start: int, J, M, N, D, E) -> None:
@@ -236,8 +250,7 @@ def _check_block(f: np.ndarray, t: NormalisedTensors, block: slice, per_block) -
     """The checks of the rows ``block`` in their order (entries, then definiteness), normalising them into
     ``t`` on the way."""
     rows = f[block]
-    check_entries(rows, block.start)
-    t.fill(rows, block)
+    t.fill(rows, block, *check_entries(rows, block.start))
     J, L2, M = t.J[block], t.L2[block], t.M[block]
     if per_block is not None:
         D, E = per_block(block, t)
