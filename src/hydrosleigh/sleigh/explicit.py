@@ -115,12 +115,16 @@ class ExplicitSolution:
         offset = ks.heading_offset(self.tau0, sigma_c1, self.alpha, self.phi0)
         return ks.heading(self.phase(t), sigma_c1, self.alpha, offset)[0]
 
-    def arrays(self, x0: float = 0.0, y0: float = 0.0) -> SolutionArrays:
-        """This transition as a batch of one (with the normalised ``Z, L1, D``)."""
+    def constants(self, x0: float = 0.0, y0: float = 0.0) -> tuple:
+        """The fields of :class:`~hydrosleigh.sleigh.records.SolutionArrays` of this transition as floats, in
+        their order (with the normalised ``Z, L1, D``)."""
         n = self.inertia.normalised
-        values = np.array([self.A, self.tau0, self.sigma, self.alpha, self.beta, self.c1, self.c2, n.Z, n.L1,
-                           self.inertia.normalised_constants[0], self.phi0, x0, y0], dtype=np.float64)
-        return SolutionArrays.from_rows(values[:, None])
+        return (self.A, self.tau0, float(self.sigma), self.alpha, self.beta, self.c1, self.c2, float(n.Z),
+                float(n.L1), float(self.inertia.normalised_constants[0]), self.phi0, float(x0), float(y0))
+
+    def arrays(self, x0: float = 0.0, y0: float = 0.0) -> SolutionArrays:
+        """This transition as a batch of one (:meth:`constants` as ``(1,)`` arrays)."""
+        return SolutionArrays.from_rows(np.array(self.constants(x0, y0), dtype=np.float64)[:, None])
 
 
 def explicit_solution(inertia: PlanarInertia, omega0: float, v10: float, phi0: float = 0.0) -> ExplicitSolution:

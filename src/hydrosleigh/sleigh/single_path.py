@@ -23,9 +23,10 @@ __all__ = ["CHUNK", "applicable", "single_states"]
 CHUNK = 16384  # samples per pass of the closed forms (a dozen temporaries of 128 kB: the L2 cache)
 
 
-def applicable(sol, t: np.ndarray) -> bool:
-    """Whether :func:`single_states` takes this solution (``Z != 0``, not near-classical) on the grid ``t``."""
-    return len(sol) == 1 and float(sol.Z[0]) != 0.0 and t.ndim == 1 and t.size >= 2 and _equally_spaced(t)
+def applicable(Z: float, t: np.ndarray) -> bool:
+    """Whether :func:`single_states` takes a solution with this (normalised) ``Z`` on the grid ``t``: ``Z != 0``
+    and ``t`` equally spaced (near-classical solutions get their positions replaced afterwards)."""
+    return Z != 0.0 and t.ndim == 1 and t.size >= 2 and _equally_spaced(t)
 
 
 def _equally_spaced(t: np.ndarray) -> bool:
@@ -48,14 +49,16 @@ def _composite(integrand, lo: float, hi: float, width: float) -> np.ndarray:
     return part * (integrand(nodes[None]) @ q.WEIGHTS).sum(axis=-1)[:, 0]
 
 
-def single_states(sol, t: np.ndarray, physical, out=None, reaction_out=None):
+def single_states(constants, t: np.ndarray, physical, out=None, reaction_out=None):
     """``(omega, v1, phi, x, y)`` ``(1, m)`` each and ``k, p1, p2, lambda`` (four ``(m,)``; ``physical = (J, L2,
-    M, sqrt D)``, or ``None`` for none) of the one solution ``sol`` on the equally spaced grid ``t``, written
-    into ``out`` (five ``(m,)`` arrays) and ``reaction_out`` (four) when given.
+    M, sqrt D)``, or ``None`` for none) of one solution on the equally spaced grid ``t``, written into ``out``
+    (five ``(m,)`` arrays) and ``reaction_out`` (four) when given. ``constants``: the solution's fields of
+    :class:`~hydrosleigh.sleigh.records.SolutionArrays` as floats, in order
+    (:meth:`~hydrosleigh.sleigh.explicit.ExplicitSolution.constants`).
 
     The closed forms run over blocks of :data:`CHUNK` samples, whose temporaries stay in the cache (on a
     million samples each NumPy pass over fresh memory costs more than its arithmetic)."""
-    A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0 = (float(a[0]) for a in sol.arrays())
+    A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0 = constants
     sigma_c1, sigma_c2 = sigma * c1, sigma * c2
     offset_phi = ks.heading_offset(tau0, sigma_c1, alpha, phi0)
     m = t.size
@@ -75,7 +78,7 @@ def single_states(sol, t: np.ndarray, physical, out=None, reaction_out=None):
             k, p1, p2 = kr.blade_momenta(J, L2, M, A, sigma, root_D, u_omega, u_v1, sech)
             reaction_out[0][rows], reaction_out[1][rows], reaction_out[2][rows] = k, p1, p2
             reaction_out[3][rows] = kr.blade_reaction(L2, M, A, sigma, root_D, u_omega, u_v1, tanh, sech)
-    drift = _drift(sol, t, T, (A, tau0, alpha, beta, sigma_c1, sigma_c2, offset_phi))
+    drift = _drift(t, T, (A, tau0, alpha, beta, sigma_c1, sigma_c2, offset_phi))
     offset, scale = ks.point_c(sigma, Z, L1, D)
     cx0, cy0 = ks.body_point(x0, y0, phi0, offset)
     for start in range(0, m, CHUNK):
@@ -85,7 +88,7 @@ def single_states(sol, t: np.ndarray, physical, out=None, reaction_out=None):
     return [a[None, :] for a in (omega, v1, phi, x, y)], reaction_out
 
 
-def _drift(sol, t, T, constants):
+def _drift(t, T, constants):
     """``int_{tau0}^{T} sech s e^{i phi(s)} ds`` at the samples (frozen beyond ``|T| = T_CUT``), ``(2, m)``."""
     A, tau0, alpha, beta, sigma_c1, sigma_c2, offset_phi = constants
     window = kp.T_CUT

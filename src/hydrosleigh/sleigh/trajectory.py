@@ -127,8 +127,8 @@ def _states(sol: SolutionArrays, t: np.ndarray, engine: str):
             for full, values in zip(state, part, strict=True):
                 full[rows] = values
         return state
-    if single_path.applicable(sol, t):  # one solution on an equally spaced grid: the closed forms past T_CUT
-        return single_path.single_states(sol, t, None)[0]
+    if len(sol) == 1 and single_path.applicable(float(sol.Z[0]), t):  # the closed forms past T_CUT
+        return single_path.single_states(tuple(float(a[0]) for a in sol.arrays()), t, None)[0]
     return _numpy_states(sol, t)
 
 
@@ -239,6 +239,11 @@ def exact_state(sol, t, x0: float = 0.0, y0: float = 0.0, engine: str = "auto"):
     if sol.regime != Regime.TRANSITION:
         phi, x, y = ks.uniform_motion(sol.omega0, sol.v10, t, sol.phi0, x0, y0)
         return np.full(t.shape, sol.omega0), np.full(t.shape, sol.v10), phi, x, y
+    constants = sol.constants(x0, y0)
+    if engine == "numpy" and t.ndim == 1 and single_path.applicable(constants[7], t) and not near_classical(
+            sol.beta, sol.c2, constants[7], constants[8]):  # one solution in floats, straight to its path
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            return tuple(a[0] for a in single_path.single_states(constants, t, None)[0])
     state = transition_states(sol.arrays(x0, y0), t.reshape(-1), engine)
     return tuple(a[0].reshape(t.shape) for a in state)
 
@@ -263,27 +268,29 @@ def exact_fields(sol, t, x0: float = 0.0, y0: float = 0.0, engine: str = "auto")
         momenta[:, :3] = kr.blade_momenta(*physical[:3], 1.0, 0.0, physical[3], sol.omega0, sol.v10, 0.0)
         momenta[:, 3] = kr.blade_reaction(*physical[1:3], 1.0, 0.0, physical[3], sol.omega0, sol.v10, 0.0, 0.0)
         return xi, momenta[:, :3], momenta[:, 3:], phi, position
-    record = sol.arrays(x0, y0)
+    constants = sol.constants(x0, y0)
+    classical = near_classical(sol.beta, sol.c2, constants[7], constants[8])
     spaced = engine != "numba" or compiled(ksm.equally_spaced)(t)  # the NumPy engine's grid check is its own
     if engine == "numba" and spaced:  # straight into the arrays returned
         phi = np.empty(m)
         state = [xi[:, 0][None], xi[:, 1][None], phi[None], position[:, 0][None], position[:, 1][None]]
-        compiled(ksm.grid_states)(*record.arrays(), t, q.NODES, q.WEIGHTS, q.ANTIDERIVATIVE_T, *state,
+        compiled(ksm.grid_states)(*np.array(constants)[:, None], t, q.NODES, q.WEIGHTS, q.ANTIDERIVATIVE_T, *state,
                                   np.array([physical]), momenta.T[None])
-        if near_classical(sol.beta, sol.c2, n.Z, n.L1):  # the compiled loop needs no errstate, the NumPy fix does
+        if classical:  # the compiled loop needs no errstate, the NumPy fix does
             with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-                _near_classical_fix(record, t, state)
+                _near_classical_fix(sol.arrays(x0, y0), t, state)
         return xi, momenta[:, :3], momenta[:, 3:], phi, position
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        if spaced and single_path.applicable(record, t):  # straight into the arrays returned
+        if spaced and single_path.applicable(constants[7], t):  # straight into the arrays returned
             phi = np.empty(m)
             out = (xi[:, 0], xi[:, 1], phi, position[:, 0], position[:, 1])
-            state, _ = single_path.single_states(record, t, physical, out, [momenta[:, k] for k in range(4)])
-            if near_classical(sol.beta, sol.c2, n.Z, n.L1):
-                _near_classical_fix(record, t, state)
+            state, _ = single_path.single_states(constants, t, physical, out, [momenta[:, k] for k in range(4)])
+            if classical:
+                _near_classical_fix(sol.arrays(x0, y0), t, state)
             return xi, momenta[:, :3], momenta[:, 3:], phi, position
+        record = sol.arrays(x0, y0)
         state, reaction = _states(record, t, "numpy"), _numpy_reaction(record, t, physical)
-        if near_classical(sol.beta, sol.c2, n.Z, n.L1):
+        if classical:
             _near_classical_fix(record, t, state)
     xi[:, 0], xi[:, 1], phi = state[0][0], state[1][0], state[2][0]
     position[:, 0], position[:, 1] = state[3][0], state[4][0]
