@@ -260,8 +260,12 @@ def exact_fields(sol, t, x0: float = 0.0, y0: float = 0.0, engine: str = "auto")
     inertia, n = sol.inertia, sol.inertia.normalised
     physical = (inertia.J, inertia.L2, inertia.M, math.sqrt(inertia.normalised_constants[0]) * n.scale)
     # column-major: each field is a contiguous column, so that the compiled loop writes into C-contiguous views
-    # and the single case uses the batch path's compiled signature (a strided one would be compiled again)
-    xi, position, momenta = np.zeros((m, 3), order="F"), np.empty((m, 2), order="F"), np.empty((m, 4), order="F")
+    # and the single case uses the batch path's compiled signature (a strided one would be compiled again);
+    # one block for all: one fresh mapping (huge pages from 4 MB), not four, so far fewer page faults at 1e5
+    # samples and more (the fields keep the block alive together, as the trajectory does)
+    block = np.empty((m, 10), order="F")
+    xi, position, momenta, column = block[:, :3], block[:, 3:5], block[:, 5:9], block[:, 9]
+    xi[:, 2] = 0.0
     if sol.regime != Regime.TRANSITION:
         phi, position[:, 0], position[:, 1] = ks.uniform_motion(sol.omega0, sol.v10, t, sol.phi0, x0, y0)
         xi[:, 0], xi[:, 1] = sol.omega0, sol.v10
@@ -272,7 +276,7 @@ def exact_fields(sol, t, x0: float = 0.0, y0: float = 0.0, engine: str = "auto")
     classical = near_classical(sol.beta, sol.c2, constants[7], constants[8])
     spaced = engine != "numba" or compiled(ksm.equally_spaced)(t)  # the NumPy engine's grid check is its own
     if engine == "numba" and spaced:  # straight into the arrays returned
-        phi = np.empty(m)
+        phi = column
         state = [xi[:, 0][None], xi[:, 1][None], phi[None], position[:, 0][None], position[:, 1][None]]
         compiled(ksm.grid_states)(*np.array(constants)[:, None], t, q.NODES, q.WEIGHTS, q.ANTIDERIVATIVE_T, *state,
                                   np.array([physical]), momenta.T[None])
@@ -282,7 +286,7 @@ def exact_fields(sol, t, x0: float = 0.0, y0: float = 0.0, engine: str = "auto")
         return xi, momenta[:, :3], momenta[:, 3:], phi, position
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         if spaced and single_path.applicable(constants[7], t):  # straight into the arrays returned
-            phi = np.empty(m)
+            phi = column
             out = (xi[:, 0], xi[:, 1], phi, position[:, 0], position[:, 1])
             state, _ = single_path.single_states(constants, t, physical, out, [momenta[:, k] for k in range(4)])
             if classical:
