@@ -112,3 +112,20 @@ def test_symmetric_rows_give_the_symmetrised_means_exactly():
         else:
             np.testing.assert_array_equal(fast, got)
             assert np.array_equal(np.signbit(fast), np.signbit(got))
+
+
+def test_single_case_asymptotics_warn_of_nothing_the_batch_does_not():
+    """A classical-like tensor (``Z = 0``) with ``|L1| ~ 1e-154``: ``c1^2`` in the discarded branch of
+    Theorem 4.2 overflows; the single-case API evaluates the kernel with the NumPy engine's error state, so
+    no RuntimeWarning escapes, and it gives the batch's values."""
+    import warnings
+
+    from hydrosleigh import PlanarSleigh
+
+    tensor = np.array([[2.0, 0.0, 1e-154], [0.0, 3.0, 0.0], [1e-154, 0.0, 4.0]])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        single = PlanarSleigh(PlanarInertia.from_matrix(tensor)).asymptotics()
+        many = batch.asymptotics(tensor[None], engine="numpy")
+    assert single.center_distance is None and np.isnan(many["center_distance"][0])
+    assert single.turning_angle == many["turning_angle"][0] and single.loops == many["loops"][0]

@@ -33,7 +33,9 @@ ASYMPTOTIC_NAMES = ("D", "E", "alpha", "beta", "c1", "c2", "radius", "center_y",
 
 def _fields(inertia: PlanarInertia) -> dict:
     n = inertia.normalised
-    with np.errstate(divide="ignore", invalid="ignore"):
+    # as hydrosleigh.sleigh.engine.evaluate: the branches a kernel's where discards may divide by zero or
+    # overflow (Theorem 4.2's c1^2 for Z = 0 and |L1| ~ 1e-154, where the distance is NaN)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         values = ks.asymptotic_fields(*(np.float64(v) for v in (n.J, n.L1, n.L2, n.M, n.Z)))
     return dict(zip(ASYMPTOTIC_NAMES, values, strict=True))
 
