@@ -1,5 +1,7 @@
-"""The error of a batch with several bad tensors names the same row whatever the NumPy pass's block size, and
-the outputs of ``batch.asymptotics`` do not depend on how the rows are split into blocks."""
+"""The batch path without initial data as restructured for speed (issue 9's benchmark criterion): the error of a
+batch with several bad tensors names the same row whatever the NumPy pass's block size; the outputs do not
+depend on how the rows are split into blocks, are separate rows of their shared blocks, and the shortcut for
+exactly symmetric rows gives the symmetrised means bit for bit; the single-case API stays as quiet as the batch."""
 
 import numpy as np
 import pytest
