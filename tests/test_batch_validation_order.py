@@ -8,7 +8,7 @@ import pytest
 
 from hydrosleigh import batch
 from hydrosleigh.errors import InertiaError
-from hydrosleigh.sleigh import PlanarInertia
+from hydrosleigh.sleigh import PlanarInertia, PlanarSleigh
 from hydrosleigh.sleigh import validation as v
 
 BASE = PlanarInertia(J=2.0, L1=0.4, L2=-0.3, M=3.0, N=4.0, Z=0.5).matrix
@@ -131,3 +131,20 @@ def test_single_case_asymptotics_warn_of_nothing_the_batch_does_not():
         many = batch.asymptotics(tensor[None], engine="numpy")
     assert single.center_distance is None and np.isnan(many["center_distance"][0])
     assert single.turning_angle == many["turning_angle"][0] and single.loops == many["loops"][0]
+
+
+@pytest.mark.parametrize("engine", ["numpy", "numba"])
+def test_a_subnormal_line_energy_is_refused_as_the_single_case_refuses_it(engine):
+    """``Z = 0, L1 = -1e-160`` at unit scale: ``E = M L1^2 = 3e-320`` is subnormal and has lost digits (``c1`` came
+    out 1.1e-5 wrong). The single case refuses the tensor; the batch did only when another tensor of the batch
+    needed rescaling, and now refuses it always, naming its index."""
+    if engine == "numba":
+        pytest.importorskip("numba", reason="numba (the [fast] extra) is not installed")
+    bad = np.array([[2.0, 0.0, -1e-160], [0.0, 3.0, 0.0], [-1e-160, 0.0, 4.0]])
+    good = np.array([[2.0, -0.3, 0.4], [-0.3, 3.0, 0.5], [0.4, 0.5, 4.0]])
+    with pytest.raises(InertiaError, match="inertia: at the scale"):
+        PlanarSleigh(PlanarInertia.from_matrix(bad)).asymptotics()
+    with pytest.raises(InertiaError, match=r"inertias\[1\]: at the scale"):
+        batch.asymptotics(np.array([good, bad]), engine=engine)
+    classical = np.array([[2.0, -0.3, 0.4], [-0.3, 3.0, 0.0], [0.4, 0.0, 4.0]])  # Z = 0, E = M L1^2 normal
+    assert np.isfinite(batch.asymptotics(np.array([good, classical]), engine=engine)["c1"]).all()

@@ -337,6 +337,10 @@ def asymptotics(inertias, omega0=None, v10=None, phi0=0.0, x0=0.0, y0=0.0, *, en
     out = tensors.components()
     scale = tensors.scale
     if tensors.unit:
+        # E >= 0 (a quadratic form of the tensor): one reduction clears every row unless a zero or subnormal E is
+        # there, and then the single-case test decides (a subnormal E has lost digits: alpha .. c2 would be wrong)
+        if not fields["E"].min() >= v.TINY:
+            check_scale(fields["D"], fields["E"], scale, "inertias")
         out.update(D=fields["D"], E=fields["E"], stability_rate=fields["stability_rate"])
     else:
         check_scale(fields["D"], fields["E"], scale, "inertias")
