@@ -134,17 +134,25 @@ def test_single_case_asymptotics_warn_of_nothing_the_batch_does_not():
 
 
 @pytest.mark.parametrize("engine", ["numpy", "numba"])
-def test_a_subnormal_line_energy_is_refused_as_the_single_case_refuses_it(engine):
+def test_a_subnormal_line_energy_is_refused_by_every_path(engine):
     """``Z = 0, L1 = -1e-160`` at unit scale: ``E = M L1^2 = 3e-320`` is subnormal and has lost digits (``c1`` came
-    out 1.1e-5 wrong). The single case refuses the tensor; the batch did only when another tensor of the batch
-    needed rescaling, and now refuses it always, naming its index."""
+    out 1.1e-5 wrong, a trajectory's positions 3e-6). Single-case asymptotics refused it with a message about the
+    scale, while trajectories, single and batch, and batch asymptotics at unit scale returned the wrong values;
+    every path now refuses it with one message, naming the index in a batch."""
     if engine == "numba":
         pytest.importorskip("numba", reason="numba (the [fast] extra) is not installed")
     bad = np.array([[2.0, 0.0, -1e-160], [0.0, 3.0, 0.0], [-1e-160, 0.0, 4.0]])
     good = np.array([[2.0, -0.3, 0.4], [-0.3, 3.0, 0.5], [0.4, 0.5, 4.0]])
-    with pytest.raises(InertiaError, match="inertia: at the scale"):
-        PlanarSleigh(PlanarInertia.from_matrix(bad)).asymptotics()
-    with pytest.raises(InertiaError, match=r"inertias\[1\]: at the scale"):
-        batch.asymptotics(np.array([good, bad]), engine=engine)
+    sleigh = PlanarSleigh(PlanarInertia.from_matrix(bad))
+    for single in (sleigh.asymptotics, lambda: sleigh.trajectory(0.3, -1.0, [0.0, 1.0]),
+                   lambda: sleigh.solution(0.3, 1.0)):
+        with pytest.raises(InertiaError, match="inertia: L1 and Z are too small beside the diagonal"):
+            single()
+    both = np.array([good, bad])
+    for call in (lambda: batch.asymptotics(both, engine=engine),
+                 lambda: batch.asymptotics(both, 0.3, -1.0, engine=engine),
+                 lambda: batch.trajectories(both, 0.3, -1.0, np.linspace(-1.0, 1.0, 5), engine=engine)):
+        with pytest.raises(InertiaError, match=r"inertias\[1\]: L1 and Z are too small beside the diagonal"):
+            call()
     classical = np.array([[2.0, -0.3, 0.4], [-0.3, 3.0, 0.0], [0.4, 0.0, 4.0]])  # Z = 0, E = M L1^2 normal
     assert np.isfinite(batch.asymptotics(np.array([good, classical]), engine=engine)["c1"]).all()

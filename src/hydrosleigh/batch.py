@@ -36,6 +36,7 @@ from .sleigh import validation as v
 from .sleigh.asymptotics import ASYMPTOTIC_NAMES, check_scale
 from .sleigh.centres import limit_centres
 from .sleigh.engine import evaluate, select_engine
+from .sleigh.planar_inertia import check_line_energy
 from .sleigh.records import Regime, SolutionArrays
 from .sleigh.trajectory import transition_states
 
@@ -137,6 +138,8 @@ def _cases(tensors: v.NormalisedTensors, omega0, v10, phi0, x0, y0) -> _Cases:
                                  ((omega0, "omega0"), (v10, "v10"), (phi0, "phi0"), (x0, "x0"), (y0, "y0")))
     t = tensors
     constants = evaluate(ks.solution_constants, "numpy", t.J, t.L1, t.L2, t.M, t.Z)
+    if not constants[1].min() >= v.TINY:  # E >= 0: one reduction, unless a zero or subnormal E is there
+        check_line_energy(constants[1], "inertias")
     solution = evaluate(ks.explicit_constants, "numpy", t.J, t.L1, t.L2, t.M, t.Z, constants[0], constants[1],
                         omega0, v10, 1.0 if t.unit else t.scale)
     cases = _Cases(t, constants, solution, omega0, v10, phi0, x0, y0)
@@ -340,9 +343,11 @@ def asymptotics(inertias, omega0=None, v10=None, phi0=0.0, x0=0.0, y0=0.0, *, en
         # E >= 0 (a quadratic form of the tensor): one reduction clears every row unless a zero or subnormal E is
         # there, and then the single-case test decides (a subnormal E has lost digits: alpha .. c2 would be wrong)
         if not fields["E"].min() >= v.TINY:
+            check_line_energy(fields["E"], "inertias")
             check_scale(fields["D"], fields["E"], scale, "inertias")
         out.update(D=fields["D"], E=fields["E"], stability_rate=fields["stability_rate"])
     else:
+        check_line_energy(fields["E"], "inertias")
         check_scale(fields["D"], fields["E"], scale, "inertias")
         out.update(D=fields["D"] * scale**2, E=fields["E"] * scale**3, stability_rate=fields["stability_rate"] * scale)
     for name in ("alpha", "beta", "c1", "c2", "radius", "center_distance", "turning_angle", "loops"):

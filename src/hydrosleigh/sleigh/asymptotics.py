@@ -21,9 +21,9 @@ import numpy as np
 
 from ..errors import InertiaError
 from ..kernels import sleigh as ks
-from .planar_inertia import PlanarInertia
+from .planar_inertia import PlanarInertia, check_line_energy
 
-__all__ = ["ASYMPTOTIC_NAMES", "Asymptotics", "asymptotic_data", "center_distance", "check_scale",
+__all__ = ["ASYMPTOTIC_NAMES", "Asymptotics", "asymptotic_data", "center_distance", "check_line_energy", "check_scale",
            "has_invariant_measure", "limit_radius", "rotation_name"]
 
 # the order of hydrosleigh.kernels.sleigh.asymptotic_fields
@@ -176,6 +176,7 @@ def asymptotic_data(inertia: PlanarInertia) -> dict:
     """
     f = _fields(inertia)
     scale = inertia.normalised.scale
+    check_line_energy(f["E"])
     check_scale(f["D"], f["E"], scale)
     loops = _none(f["loops"])
     centre = _none(f["center_y"])

@@ -18,7 +18,9 @@ from .._validate import finite_float, symmetric_positive_definite
 from ..errors import InertiaError
 from ..kernels import sleigh as ks
 
-__all__ = ["Normalised", "PlanarInertia"]
+_TINY = float(np.finfo(np.float64).tiny)
+
+__all__ = ["Normalised", "PlanarInertia", "check_line_energy"]
 
 _FIELDS = ("J", "L1", "L2", "M", "N", "Z")
 Normalised = NamedTuple("Normalised", [("scale", float)] + [(name, float) for name in _FIELDS])
@@ -88,10 +90,41 @@ class PlanarInertia:
     def normalised_constants(self) -> tuple:
         """``D, E, alpha, beta, c1, c2`` of :attr:`normalised` (:func:`~hydrosleigh.kernels.sleigh.solution_constants`,
         eq. (21) of [1]_; NaN constants where ``E = 0``), computed once: every explicit solution of this tensor
-        starts from them."""
+        starts from them.
+
+        Raises
+        ------
+        InertiaError
+            When ``E`` is subnormal (:func:`check_line_energy`)."""
         n = self.normalised
         with np.errstate(divide="ignore", invalid="ignore"):
-            return ks.solution_constants(n.J, n.L1, n.L2, n.M, n.Z)
+            constants = ks.solution_constants(n.J, n.L1, n.L2, n.M, n.Z)
+        if not constants[1] >= _TINY:  # E = 0 (L1 = Z = 0) is fine; a subnormal E is refused
+            check_line_energy(constants[1])
+        return constants
 
     def as_dict(self) -> dict[str, float]:
         return {name: getattr(self, name) for name in _FIELDS}
+
+
+def check_line_energy(E, name: str = "inertia") -> None:
+    """Refuse a normalised ``E = J Z^2 + 2 L1 L2 Z + M L1^2`` (eq. (19) of the reference paper) that is
+    subnormal: it has lost digits, and every constant of eq. (21) divides by it (``Z = 0, L1 = 1e-160``
+    beside a unit diagonal gave ``c1`` 1e-5 wrong). ``E`` is that of the normalised tensor, a scalar or an
+    array; ``E >= 0`` (a quadratic form of a positive-definite tensor), and ``E = 0`` (``L1 = Z = 0``) is the
+    sleigh with an invariant measure.
+
+    Raises
+    ------
+    InertiaError
+        Naming ``name`` (with the index for arrays).
+    """
+    E = np.asarray(E, dtype=np.float64)
+    bad = (E != 0.0) & (np.abs(E) < np.finfo(np.float64).tiny)
+    if np.any(bad):
+        i = int(np.argmax(np.ravel(bad)))
+        where = f"{name}[{i}]" if np.ndim(bad) else name
+        raise InertiaError(f"{where}: L1 and Z are too small beside the diagonal for the closed forms (E = J Z^2 "
+                           f"+ 2 L1 L2 Z + M L1^2 of section 3 is {float(np.ravel(E)[i]):.3g}, below float64's "
+                           "normal range, whatever the tensor's scale); set them to 0 for the sleigh with an "
+                           "invariant measure")
