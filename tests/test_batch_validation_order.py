@@ -156,3 +156,17 @@ def test_a_subnormal_line_energy_is_refused_by_every_path(engine):
             call()
     classical = np.array([[2.0, -0.3, 0.4], [-0.3, 3.0, 0.0], [0.4, 0.0, 4.0]])  # Z = 0, E = M L1^2 normal
     assert np.isfinite(batch.asymptotics(np.array([good, classical]), engine=engine)["c1"]).all()
+
+
+def test_a_numba_row_does_not_depend_on_the_other_rows():
+    """With ``engine="numba"`` a row that passes the compiled checks keeps the compiled fields, whatever the other
+    rows are: a row that needs the NumPy checks (here one at another scale) used to send the whole batch through
+    the NumPy fields, so an ordinary row's result changed in its last bits with its neighbours."""
+    pytest.importorskip("numba", reason="numba (the [fast] extra) is not installed")
+    rng = np.random.default_rng(11)
+    a = rng.normal(size=(2000, 3, 3))  # the engines differ in the last bit of about 1% of center_distance
+    ordinary = np.einsum("nij,nkj->nik", a, a) + 3.0 * np.eye(3)
+    alone = batch.asymptotics(ordinary, engine="numba")
+    mixed = batch.asymptotics(np.concatenate([ordinary, 1e30 * ordinary[:1]]), engine="numba")
+    for name, values in alone.items():
+        assert np.array_equal(mixed[name][:2000], values, equal_nan=True), name

@@ -236,6 +236,10 @@ def tensors(inertias, engine: str = "numpy", per_block=None, buffer=None, fields
             compiled(tensor_field_rows)(*arrays, fields)
         if not status.any():
             return t
+    # the NumPy pass below recomputes every row's fields; the rows the compiled pass cleared keep its values, so
+    # that a row's result does not depend on the other rows of the batch (the engines differ in last bits)
+    cleared = np.flatnonzero(status == OK) if engine == "numba" and fields is not None else None
+    kept = [row[cleared] for row in fields] if cleared is not None else []
     for block in blocks(f.shape[0]):
         try:
             _check_block(f, t, block, per_block)
@@ -243,6 +247,8 @@ def tensors(inertias, engine: str = "numpy", per_block=None, buffer=None, fields
             for part in blocks(block.stop, ORDER_BLOCK, block.start):
                 _check_block(f, t, part, None)
             raise
+    for row, values in zip(fields if kept else (), kept, strict=True):
+        row[cleared] = values
     return t
 
 
