@@ -98,7 +98,6 @@ def _drift(t, T, constants):
     # T increases along the grid (A > 0): the samples with |T| <= window are one run, found by bisection
     before, after = int(T.searchsorted(-window)), int(T.searchsorted(window, side="right"))
     inside = after - before
-    drift = np.empty((2, T.size))
     if inside >= 2:
         first, last = before, after - 1
         lo, hi = float(T[first]), float(T[last])
@@ -110,9 +109,13 @@ def _drift(t, T, constants):
                                       intervals + 1, int(group), int(split))[:, 0]
         if anchor != tau_c:
             run -= _composite(integrand, lo, tau_c, width)[:, None]
+        if inside == T.size:  # every sample inside the window: the quadrature's own array, not a copy of it
+            return run
+        drift = np.empty((2, T.size))
         drift[:, first:last + 1] = run
         start, start_value, end, end_value = lo, run[:, 0], hi, run[:, -1]
     else:
+        drift = np.empty((2, T.size))
         if inside == 1:
             drift[:, before] = _composite(integrand, tau_c, float(T[before]), width)
         start, start_value, end, end_value = tau_c, np.zeros(2), tau_c, np.zeros(2)
