@@ -120,6 +120,9 @@ def time_grid(value, name: str = "t") -> np.ndarray:
     return t
 
 
+_STEP_BLOCK = 8192  # steps per block of _ordinary_grid (64 kB: below malloc's mmap threshold)
+
+
 def _ordinary_grid(t: np.ndarray) -> bool:
     """Whether the non-empty 1-D ``t`` passes every check of :func:`time_grid`, from one pass over its steps
     (``False`` sends it through the checks that name what is wrong).
@@ -130,9 +133,11 @@ def _ordinary_grid(t: np.ndarray) -> bool:
     first, last = float(t[0]), float(t[-1])
     if not (abs(first) <= MAX_MAGNITUDE and abs(last) <= MAX_MAGNITUDE):
         return False
-    if t.size > 1:
-        with np.errstate(invalid="ignore"):  # inf - inf inside: NaN, which fails the comparison
-            if not float(np.subtract(t[1:], t[:-1]).min()) >= _TINY:
+    with np.errstate(invalid="ignore"):  # inf - inf inside: NaN, which fails the comparison
+        # the steps in blocks: a temporary of the grid's size is fresh memory (page faults) at every call
+        for start in range(0, t.size - 1, _STEP_BLOCK):
+            stop = min(start + _STEP_BLOCK, t.size - 1)
+            if not float(np.subtract(t[start + 1:stop + 1], t[start:stop]).min()) >= _TINY:
                 return False
     if first >= _TINY or last <= -_TINY:
         return True

@@ -21,6 +21,7 @@ from . import quadrature as q
 __all__ = ["CHUNK", "applicable", "single_states"]
 
 CHUNK = 16384  # samples per pass of the closed forms (a dozen temporaries of 128 kB: the L2 cache)
+_GRID_BLOCK = 8192  # samples per block of the grid check (64 kB: below malloc's mmap threshold)
 
 
 def applicable(Z: float, t: np.ndarray) -> bool:
@@ -30,13 +31,22 @@ def applicable(Z: float, t: np.ndarray) -> bool:
 
 
 def _equally_spaced(t: np.ndarray) -> bool:
+    """Whether ``t`` is ``first + k step`` to ``GRID_RTOL`` of its largest time (the compiled engine's
+    :func:`~hydrosleigh.kernels.samples.equally_spaced`), in blocks: a temporary of the grid's size would be
+    fresh memory at every call."""
     m = t.size
     first, last = float(t[0]), float(t[-1])
-    deviation = np.arange(m, dtype=np.float64)
-    deviation *= (last - first) / (m - 1)
-    deviation += first
-    deviation -= t
-    return max(-float(deviation.min()), float(deviation.max())) <= kp.GRID_RTOL * max(abs(first), abs(last))
+    step = (last - first) / (m - 1)
+    tolerance = kp.GRID_RTOL * max(abs(first), abs(last))
+    for start in range(0, m, _GRID_BLOCK):
+        stop = min(start + _GRID_BLOCK, m)
+        deviation = np.arange(start, stop, dtype=np.float64)
+        deviation *= step
+        deviation += first
+        deviation -= t[start:stop]
+        if not max(-float(deviation.min()), float(deviation.max())) <= tolerance:
+            return False
+    return True
 
 
 def _composite(integrand, lo: float, hi: float, width: float) -> np.ndarray:
