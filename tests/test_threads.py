@@ -61,3 +61,32 @@ def test_matmul_pins_only_the_products_openblas_would_split(monkeypatch):
     monkeypatch.setenv("HYDROSLEIGH_BLAS_THREADS", "0")
     _threads.matmul(*large)
     assert calls == [1, 1]
+
+
+def test_overlapping_blocks_restore_the_libraries_counts(monkeypatch):
+    """Blocks in several threads that overlap: the counts come back once the last one ends (each thread restoring
+    what it saw left the libraries at 1 thread after a threaded sweep)."""
+    import threading
+
+    counts = [4]
+    monkeypatch.setattr(_threads, "_openblas_controls",
+                        lambda: ((lambda: counts[0], lambda value: counts.__setitem__(0, value)),))
+    first, second = threading.Event(), threading.Event()
+
+    def worker(entered, other):
+        with _threads._ctypes_limits(1):
+            entered.set()
+            other.wait(5.0)
+            assert counts[0] == 1
+
+    threads = [threading.Thread(target=worker, args=(first, second)),
+               threading.Thread(target=worker, args=(second, first))]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    assert counts[0] == 4
+    with _threads._ctypes_limits(2):
+        with _threads._ctypes_limits(1):
+            assert counts[0] == 2  # the outer block's limit holds
+    assert counts[0] == 4

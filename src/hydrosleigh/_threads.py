@@ -12,7 +12,8 @@ them afterwards:
 * elsewhere nothing is changed; set ``OPENBLAS_NUM_THREADS=1`` (or ``OMP_NUM_THREADS``) before Python
   starts instead.
 
-The limit is process-wide while the block runs (BLAS calls of other threads meanwhile get it too). The
+The limit is process-wide while the block runs (BLAS calls of other threads meanwhile get it too); blocks that
+overlap share the first one's limit, and the libraries' counts are restored when the last one ends. The
 default limit is 1; the environment variable ``HYDROSLEIGH_BLAS_THREADS`` changes it (a positive
 integer, or ``0`` to leave the libraries alone), and the solver's ``blas_threads`` argument overrides both.
 
@@ -28,6 +29,7 @@ from __future__ import annotations
 import contextlib
 import functools
 import os
+import threading
 
 import numpy as np
 
@@ -83,17 +85,34 @@ def _library_controls(path: str):
     return None
 
 
+class _Limits:
+    """The blocks running under a ctypes limit (process-wide state, shared by every thread)."""
+
+    lock = threading.Lock()
+    active = 0
+    previous: list = []
+
+
 @contextlib.contextmanager
 def _ctypes_limits(limit: int):
+    """The limit for the block. Blocks that overlap (nested, or in other threads: a threaded sweep) share the
+    first one's limit, and the libraries' own counts come back when the last of them ends: restoring in each
+    thread would leave whichever count a thread saw last."""
     controls = _openblas_controls()
-    previous = [getter() for getter, _ in controls]
+    with _Limits.lock:
+        if _Limits.active == 0:
+            _Limits.previous = [getter() for getter, _ in controls]
+            for _, setter in controls:
+                setter(limit)
+        _Limits.active += 1
     try:
-        for _, setter in controls:
-            setter(limit)
         yield
     finally:
-        for (_, setter), count in zip(controls, previous, strict=True):
-            setter(count)
+        with _Limits.lock:
+            _Limits.active -= 1
+            if _Limits.active == 0:
+                for (_, setter), count in zip(controls, _Limits.previous, strict=True):
+                    setter(count)
 
 
 def blas_threads(limit: int | None = None):
