@@ -30,10 +30,14 @@ TOO_LARGE = f"must be at most {MAX_MAGNITUDE:.0e} in magnitude (larger values ov
 # digits pass); the integrators then replace it by the nearest rotation.
 ROTATION_TOLERANCE = 1e-6
 _TINY = np.finfo(np.float64).tiny
+#: the message for a subnormal initial velocity: the explicit solution divides by an amplitude of its size
+SUBNORMAL = f"must be 0 or at least {_TINY:.3g} in magnitude (a subnormal number has lost its digits)"
 
 
-def finite_float(value, name: str, *, positive: bool = False, nonnegative: bool = False) -> float:
-    """Return ``value`` as a float, or raise naming ``name`` if it is not a finite real number."""
+def finite_float(value, name: str, *, positive: bool = False, nonnegative: bool = False,
+                 normal: bool = False) -> float:
+    """Return ``value`` as a float, or raise naming ``name`` if it is not a finite real number (and, with
+    ``normal``, if it is a nonzero subnormal number: :data:`SUBNORMAL`)."""
     if isinstance(value, bool) or not isinstance(value, int | float | np.integer | np.floating):
         raise HydrosleighError(f"{name} must be a real number, got {type(value).__name__}")
     result = float(value)
@@ -45,6 +49,8 @@ def finite_float(value, name: str, *, positive: bool = False, nonnegative: bool 
         raise HydrosleighError(f"{name} must be positive, got {result}")
     if nonnegative and result < 0.0:
         raise HydrosleighError(f"{name} must be non-negative, got {result}")
+    if normal and result != 0.0 and abs(result) < _TINY:
+        raise HydrosleighError(f"{name} {SUBNORMAL}, got {result:g}")
     return result
 
 

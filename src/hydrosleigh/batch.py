@@ -134,8 +134,8 @@ class _Cases:
 
 def _cases(tensors: v.NormalisedTensors, omega0, v10, phi0, x0, y0) -> _Cases:
     n = len(tensors)
-    omega0, v10, phi0, x0, y0 = (v.per_case(value, n, name) for value, name in
-                                 ((omega0, "omega0"), (v10, "v10"), (phi0, "phi0"), (x0, "x0"), (y0, "y0")))
+    omega0, v10 = v.per_case(omega0, n, "omega0", normal=True), v.per_case(v10, n, "v10", normal=True)
+    phi0, x0, y0 = (v.per_case(value, n, name) for value, name in ((phi0, "phi0"), (x0, "x0"), (y0, "y0")))
     t = tensors
     constants = evaluate(ks.solution_constants, "numpy", t.J, t.L1, t.L2, t.M, t.Z)
     if not constants[1].min() >= v.TINY:  # E >= 0: one reduction, unless a zero or subnormal E is there

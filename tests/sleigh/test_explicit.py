@@ -144,7 +144,7 @@ def test_inverse_formula_of_the_paper(rng):
     assert np.allclose(paper, np.linalg.inv(inertia.matrix), rtol=1e-12, atol=1e-14)
 
 
-from hypothesis import given, settings  # noqa: E402
+from hypothesis import assume, given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
 
@@ -153,6 +153,8 @@ from hypothesis import strategies as st  # noqa: E402
 def test_energy_is_conserved_and_field_satisfied(seed, omega0, v10, t):
     """Along the explicit solution H stays at its initial value (1e-12 relative) and the closed form
     satisfies the reduced equations (central difference of the closed form vs the field, to 1e-5 A^2)."""
+    # nonzero subnormal velocities are refused (test_scale_and_limits.py's test of them)
+    assume(all(x == 0.0 or abs(x) >= np.finfo(float).tiny for x in (omega0, v10)))
     rng = np.random.default_rng(seed)
     sleigh = random_sleigh(rng)
     sol = sleigh.solution(omega0, v10)

@@ -88,7 +88,30 @@ def test_motion_is_the_same_at_every_scale(c, fields):
 @settings(max_examples=25, deadline=None)
 @given(st.floats(-150.0, 150.0), st.floats(-3.0, 3.0), st.floats(-3.0, 3.0))
 def test_scale_invariance_property(exponent, w, v):
+    if any(x != 0.0 and abs(x) < np.finfo(float).tiny for x in (w, v)):  # refused (the test below)
+        with pytest.raises(HydrosleighError, match="subnormal"):
+            PlanarSleigh(PlanarInertia(**BASE)).solution(w, v)
+        return
     _check_scale(10.0**exponent, BASE, w, v)
+
+
+def test_subnormal_velocities_are_refused_by_every_explicit_path():
+    """A nonzero subnormal omega0 or v10 has lost its digits, and the explicit solution divides by an amplitude
+    of its size: v10 = 5e-324 gave tau0 off by 4e-4 and a trajectory ended in an IndexError (found by the scale
+    property above). Every explicit path refuses it, naming the field; 0 and the smallest normal number pass."""
+    sleigh, matrix = PlanarSleigh(PlanarInertia(**BASE)), PlanarInertia(**BASE).matrix
+    single = (sleigh.solution, lambda w, v: sleigh.trajectory(w, v, T), sleigh.asymptotics)
+    many = (lambda w, v: batch.trajectories(matrix[None], w, v, T), lambda w, v: batch.asymptotics(matrix[None], w, v))
+    for w, v, field in ((0.0, 5e-324, "v10"), (-1e-310, 0.3, "omega0")):
+        for call in single:
+            with pytest.raises(HydrosleighError, match=f"{field} must be 0 or at least .* subnormal"):
+                call(w, v)
+        for call in many:
+            with pytest.raises(HydrosleighError, match=rf"{field}\[0\] must be 0 or at least .* subnormal"):
+                call(w, v)
+    tiny = np.finfo(float).tiny
+    assert sleigh.solution(0.0, tiny).regime == "transition"
+    assert np.all(np.isfinite(sleigh.trajectory(0.0, tiny, T).x))
 
 
 def test_huge_velocities_are_refused_in_both_paths():

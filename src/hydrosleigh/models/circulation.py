@@ -178,7 +178,8 @@ class CirculationSleigh(SleighFields):
     def parameters(self, omega0, v10) -> kc.Parameters:
         """Regime and phase of the motion through ``(omega0, v10)``
         (:func:`hydrosleigh.kernels.circulation.parameters`)."""
-        return kc.parameters(*self._constants(), self.chi, finite_float(omega0, "omega0"), finite_float(v10, "v10"))
+        return kc.parameters(*self._constants(), self.chi, finite_float(omega0, "omega0", normal=True),
+                             finite_float(v10, "v10", normal=True))
 
     def motion(self, omega0, v10) -> str:
         """"periodic", "asymptotic", "critical", "equilibrium" or "rest" (the zero-circulation names

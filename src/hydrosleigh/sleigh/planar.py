@@ -158,8 +158,8 @@ class PlanarSleigh(SleighFields):
         """The explicit solution (eqs. (20)-(22) of [1]_) through ``(omega0, v10)`` at ``t = 0``."""
         return explicit_solution(
             self.inertia,
-            finite_float(omega0, "omega0"),
-            finite_float(v10, "v10"),
+            finite_float(omega0, "omega0", normal=True),
+            finite_float(v10, "v10", normal=True),
             finite_float(phi0, "phi0"),
         )
 
@@ -207,7 +207,8 @@ class PlanarSleigh(SleighFields):
         constants = self._circulation_constants()
         # circulation: the multiplier includes the gyroscopic force (the generic EPS engine)
         if constants[-1] != 0.0:  # kappa c1 != 0: the motion with circulation
-            omega0, v10, phi0 = finite_float(omega0, "omega0"), finite_float(v10, "v10"), finite_float(phi0, "phi0")
+            omega0, v10 = finite_float(omega0, "omega0", normal=True), finite_float(v10, "v10", normal=True)
+            phi0 = finite_float(phi0, "phi0")
             omega, v1, phi, x, y = circulation_paths.exact_state(*constants, omega0, v10, t, phi0, x0, y0)
             energy = float(self.energy(omega0, v10))
         else:

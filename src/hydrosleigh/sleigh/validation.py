@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 
-from .._validate import MAX_MAGNITUDE, TOO_LARGE
+from .._validate import MAX_MAGNITUDE, SUBNORMAL, TOO_LARGE
 from ..errors import HydrosleighError, InertiaError
 from ..kernels import sleigh as ks
 from ..kernels._jit import compiled, jit
@@ -265,9 +265,10 @@ def _check_block(f: np.ndarray, t: NormalisedTensors, block: slice, per_block) -
     check_definite(rows, block.start, J, M, t.N[block], D, E)
 
 
-def per_case(value, n: int, name: str) -> np.ndarray:
+def per_case(value, n: int, name: str, normal: bool = False) -> np.ndarray:
     """A scalar or an ``(n,)`` array of finite floats of magnitude at most ``MAX_MAGNITUDE`` (as the
-    single-case API takes them), broadcast to ``(n,)``."""
+    single-case API takes them), broadcast to ``(n,)``; with ``normal``, no nonzero subnormal number (the
+    initial velocities, as :func:`hydrosleigh._validate.finite_float` refuses them)."""
     try:
         array = np.asarray(value, dtype=np.float64)
     except (TypeError, ValueError) as exc:
@@ -281,4 +282,9 @@ def per_case(value, n: int, name: str) -> np.ndarray:
     large = np.abs(array) > MAX_MAGNITUDE
     if np.any(large):
         raise HydrosleighError(f"{name}[{int(np.argmax(large))}] {TOO_LARGE}, got {array[np.argmax(large)]:g}")
+    if normal:
+        subnormal = (array != 0.0) & (np.abs(array) < TINY)
+        if np.any(subnormal):
+            i = int(np.argmax(subnormal))
+            raise HydrosleighError(f"{name}[{i}] {SUBNORMAL}, got {array[i]:g}")
     return array.copy()
