@@ -20,7 +20,7 @@ from .errors import HydrosleighError, InertiaError
 
 __all__ = ["MAX_MAGNITUDE", "TOO_LARGE", "ROTATION_TOLERANCE", "finite_float", "real_array", "finite_array",
            "finite_vector", "time_grid", "symmetric_positive_definite", "rotation_matrix", "check_options",
-           "checked_options", "as_sequence"]
+           "checked_options", "as_sequence", "SUBNORMAL", "subnormal"]
 
 # Inputs beyond this magnitude are refused: products of a few of them (E = J Z^2, the energy times E, ...)
 # would overflow float64, and no physical sleigh needs them in any consistent units.
@@ -49,9 +49,14 @@ def finite_float(value, name: str, *, positive: bool = False, nonnegative: bool 
         raise HydrosleighError(f"{name} must be positive, got {result}")
     if nonnegative and result < 0.0:
         raise HydrosleighError(f"{name} must be non-negative, got {result}")
-    if normal and result != 0.0 and abs(result) < _TINY:
+    if normal and subnormal(result):
         raise HydrosleighError(f"{name} {SUBNORMAL}, got {result:g}")
     return result
+
+
+def subnormal(values):
+    """Where ``values`` (a scalar or an array) are nonzero subnormal numbers: they have lost digits."""
+    return (values != 0.0) & (np.abs(values) < _TINY)
 
 
 def _is_real_number(x) -> bool:

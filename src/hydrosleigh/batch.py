@@ -138,8 +138,7 @@ def _cases(tensors: v.NormalisedTensors, omega0, v10, phi0, x0, y0) -> _Cases:
     phi0, x0, y0 = (v.per_case(value, n, name) for value, name in ((phi0, "phi0"), (x0, "x0"), (y0, "y0")))
     t = tensors
     constants = evaluate(ks.solution_constants, "numpy", t.J, t.L1, t.L2, t.M, t.Z)
-    if not constants[1].min() >= v.TINY:  # E >= 0: one reduction, unless a zero or subnormal E is there
-        check_line_energy(constants[1], "inertias")
+    check_line_energy(constants[1], "inertias")
     solution = evaluate(ks.explicit_constants, "numpy", t.J, t.L1, t.L2, t.M, t.Z, constants[0], constants[1],
                         omega0, v10, 1.0 if t.unit else t.scale)
     cases = _Cases(t, constants, solution, omega0, v10, phi0, x0, y0)
@@ -339,15 +338,10 @@ def asymptotics(inertias, omega0=None, v10=None, phi0=0.0, x0=0.0, y0=0.0, *, en
     fields = dict(zip(ASYMPTOTIC_NAMES, values, strict=True))
     out = tensors.components()
     scale = tensors.scale
+    check_line_energy(fields["E"], "inertias")  # a subnormal E has lost digits: alpha .. c2 would be wrong
     if tensors.unit:
-        # E >= 0 (a quadratic form of the tensor): one reduction clears every row unless a zero or subnormal E is
-        # there, and then the single-case test decides (a subnormal E has lost digits: alpha .. c2 would be wrong)
-        if not fields["E"].min() >= v.TINY:
-            check_line_energy(fields["E"], "inertias")
-            check_scale(fields["D"], fields["E"], scale, "inertias")
         out.update(D=fields["D"], E=fields["E"], stability_rate=fields["stability_rate"])
     else:
-        check_line_energy(fields["E"], "inertias")
         check_scale(fields["D"], fields["E"], scale, "inertias")
         out.update(D=fields["D"] * scale**2, E=fields["E"] * scale**3, stability_rate=fields["stability_rate"] * scale)
     for name in ("alpha", "beta", "c1", "c2", "radius", "center_distance", "turning_angle", "loops"):
@@ -403,7 +397,7 @@ def warm_cache() -> float:
     asymptotics(inertias, omega0, v10, engine="numba", circulation=0.1)
     trajectories(inertias, omega0, v10, np.linspace(-2.0, 2.0, 21), engine="numba")
     trajectories(inertias, omega0, v10, np.array([-3.0, -0.5, 0.0, 0.25, 4.0]), engine="numba")
-    sleigh = PlanarSleigh(PlanarInertia.from_matrix(inertias[0]))  # the single-case path writes into strided views
+    sleigh = PlanarSleigh(PlanarInertia.from_matrix(inertias[0]))  # the single case's own Python around the loop
     sleigh.trajectory(0.3, -1.0, np.linspace(-2.0, 2.0, 21), engine="numba")
     sleigh.trajectory(0.3, -1.0, np.array([-3.0, -0.5, 0.0, 0.25, 4.0]), engine="numba")
     return time.perf_counter() - started

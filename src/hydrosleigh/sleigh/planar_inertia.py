@@ -14,11 +14,9 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .._validate import finite_float, symmetric_positive_definite
+from .._validate import finite_float, subnormal, symmetric_positive_definite
 from ..errors import InertiaError
 from ..kernels import sleigh as ks
-
-_TINY = float(np.finfo(np.float64).tiny)
 
 __all__ = ["Normalised", "PlanarInertia", "check_line_energy"]
 
@@ -99,8 +97,7 @@ class PlanarInertia:
         n = self.normalised
         with np.errstate(divide="ignore", invalid="ignore"):
             constants = ks.solution_constants(n.J, n.L1, n.L2, n.M, n.Z)
-        if not constants[1] >= _TINY:  # E = 0 (L1 = Z = 0) is fine; a subnormal E is refused
-            check_line_energy(constants[1])
+        check_line_energy(constants[1])
         return constants
 
     def as_dict(self) -> dict[str, float]:
@@ -120,7 +117,9 @@ def check_line_energy(E, name: str = "inertia") -> None:
         Naming ``name`` (with the index for arrays).
     """
     E = np.asarray(E, dtype=np.float64)
-    bad = (E != 0.0) & (np.abs(E) < np.finfo(np.float64).tiny)
+    if E.min() >= np.finfo(np.float64).tiny:  # one reduction clears the usual case (E >= 0 throughout)
+        return
+    bad = subnormal(E)
     if np.any(bad):
         i = int(np.argmax(np.ravel(bad)))
         where = f"{name}[{i}]" if np.ndim(bad) else name

@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 
-from .._validate import MAX_MAGNITUDE, SUBNORMAL, TOO_LARGE
+from .._validate import MAX_MAGNITUDE, SUBNORMAL, TOO_LARGE, subnormal
 from ..errors import HydrosleighError, InertiaError
 from ..kernels import sleigh as ks
 from ..kernels._jit import compiled, jit
@@ -239,7 +239,7 @@ def tensors(inertias, engine: str = "numpy", per_block=None, buffer=None, fields
     # the NumPy pass below recomputes every row's fields; the rows the compiled pass cleared keep its values, so
     # that a row's result does not depend on the other rows of the batch (the engines differ in last bits)
     cleared = np.flatnonzero(status == OK) if engine == "numba" and fields is not None else None
-    kept = [row[cleared] for row in fields] if cleared is not None else []
+    kept = [row[cleared] for row in fields] if cleared is not None else None
     for block in blocks(f.shape[0]):
         try:
             _check_block(f, t, block, per_block)
@@ -247,8 +247,9 @@ def tensors(inertias, engine: str = "numpy", per_block=None, buffer=None, fields
             for part in blocks(block.stop, ORDER_BLOCK, block.start):
                 _check_block(f, t, part, None)
             raise
-    for row, values in zip(fields if kept else (), kept, strict=True):
-        row[cleared] = values
+    if kept is not None:
+        for row, values in zip(fields, kept, strict=True):
+            row[cleared] = values
     return t
 
 
@@ -283,8 +284,8 @@ def per_case(value, n: int, name: str, normal: bool = False) -> np.ndarray:
     if np.any(large):
         raise HydrosleighError(f"{name}[{int(np.argmax(large))}] {TOO_LARGE}, got {array[np.argmax(large)]:g}")
     if normal:
-        subnormal = (array != 0.0) & (np.abs(array) < TINY)
-        if np.any(subnormal):
-            i = int(np.argmax(subnormal))
+        lost = subnormal(array)
+        if np.any(lost):
+            i = int(np.argmax(lost))
             raise HydrosleighError(f"{name}[{i}] {SUBNORMAL}, got {array[i]:g}")
     return array.copy()
