@@ -30,6 +30,7 @@ TOO_LARGE = f"must be at most {MAX_MAGNITUDE:.0e} in magnitude (larger values ov
 # digits pass); the integrators then replace it by the nearest rotation.
 ROTATION_TOLERANCE = 1e-6
 _TINY = np.finfo(np.float64).tiny
+_TINY_FLOAT = float(_TINY)  # compared with Python floats: no NumPy scalar in the way
 #: the message for a subnormal initial velocity: the explicit solution divides by an amplitude of its size
 SUBNORMAL = f"must be 0 or at least {_TINY:.3g} in magnitude (a subnormal number has lost its digits)"
 
@@ -38,7 +39,8 @@ def finite_float(value, name: str, *, positive: bool = False, nonnegative: bool 
                  normal: bool = False) -> float:
     """Return ``value`` as a float, or raise naming ``name`` if it is not a finite real number (and, with
     ``normal``, if it is a nonzero subnormal number: :data:`SUBNORMAL`)."""
-    if isinstance(value, bool) or not isinstance(value, int | float | np.integer | np.floating):
+    if type(value) is not float and (isinstance(value, bool)
+                                     or not isinstance(value, int | float | np.integer | np.floating)):
         raise HydrosleighError(f"{name} must be a real number, got {type(value).__name__}")
     result = float(value)
     if not math.isfinite(result):
@@ -49,7 +51,7 @@ def finite_float(value, name: str, *, positive: bool = False, nonnegative: bool 
         raise HydrosleighError(f"{name} must be positive, got {result}")
     if nonnegative and result < 0.0:
         raise HydrosleighError(f"{name} must be non-negative, got {result}")
-    if normal and subnormal(result):
+    if normal and result != 0.0 and abs(result) < _TINY_FLOAT:
         raise HydrosleighError(f"{name} {SUBNORMAL}, got {result:g}")
     return result
 
@@ -109,6 +111,10 @@ def finite_vector(value, name: str, length: int | None = None) -> np.ndarray:
 def time_grid(value, name: str = "t") -> np.ndarray:
     """A strictly increasing, finite, non-empty 1-D time grid of at most ``MAX_MAGNITUDE`` in magnitude,
     whose nonzero times and steps are normal floats (a subnormal step has no usable relative precision)."""
+    if type(value) is np.ndarray and value.dtype == np.float64 and value.ndim == 1 and value.size:
+        t = value.copy()  # the common case without real_array's conversions (the same copy)
+        if _ordinary_grid(t):
+            return t
     t = real_array(value, name)
     if t.ndim == 0:
         t = t.reshape(1)

@@ -51,7 +51,7 @@ from ._jit import every, jit
 
 __all__ = ["Z_HALF", "MAX_TERMS", "TAIL_STARTS", "TAIL_TERMS", "TAIL_RTOL", "TAIL_GROWTH", "TERM_TOLERANCE",
            "LARGEST_TERM", "z_of", "recurrence_factors", "next_coefficient", "tail_coefficients", "tail_reach",
-           "terms_at", "series_at", "tail_drift", "limit_sums", "tail_buffer"]
+           "terms_at", "series_parts", "series_at", "tail_drift", "limit_sums", "tail_buffer"]
 
 Z_HALF = math.sqrt(2.0) - 1.0  # z at T = 0 (u = 1): the whole half-line is |z| <= Z_HALF
 MAX_TERMS = 160  # terms of the whole-half-line sums at most
@@ -145,20 +145,31 @@ def terms_at(terms, reach, excess):
 
 
 @jit
-def series_at(gamma, terms, z):
-    """``G(z) = sum_{k=1}^{terms} gamma_k z^k`` (Horner), complex."""
-    acc = 0.0j
+def series_parts(gamma, terms, z):
+    """The real and imaginary parts of ``G(z) = sum_{k=1}^{terms} gamma_k z^k`` at a real ``z`` (Horner): two
+    real chains (a complex product per term would cost a third more on the chain, and round the same)."""
+    re, im = 0.0, 0.0
     for k in range(terms, 0, -1):
-        acc = (acc + gamma[k]) * z
-    return acc
+        g = gamma[k]
+        re = (re + g.real) * z
+        im = (im + g.imag) * z
+    return re, im
+
+
+@jit
+def series_at(gamma, terms, z):
+    """``G(z)`` of :func:`series_parts`, complex."""
+    re, im = series_parts(gamma, terms, z)
+    return complex(re, im)
 
 
 @jit
 def tail_drift(gamma, terms, u, side, cos_phi, sin_phi):
     """``int_T^inf`` (``side = 1``, ``T > 0``) or ``int_{-inf}^T`` (``side = -1``, ``T < 0``) of
     ``sech s e^{i phi(s)}`` as ``(x, y)``: ``side e^{i phi(T)} G(side z)``, ``u = e^{-|T|}``."""
-    g = side * series_at(gamma, terms, side * z_of(u))
-    return cos_phi * g.real - sin_phi * g.imag, sin_phi * g.real + cos_phi * g.imag
+    re, im = series_parts(gamma, terms, side * z_of(u))
+    re, im = side * re, side * im
+    return cos_phi * re - sin_phi * im, sin_phi * re + cos_phi * im
 
 
 @jit

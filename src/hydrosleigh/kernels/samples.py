@@ -28,10 +28,21 @@ from ._jit import jit
 from .drift_series import TAIL_TERMS, tail_coefficients, tail_drift, tail_reach, terms_at
 from .positions import T_CUT, _gauss, _running_on_grid, clamp, grid_layout, panel_width
 from .reaction import blade_momenta, blade_reaction
-from .sleigh import body_point, body_point_cs, heading, heading_from, heading_offset, point_c, unit_velocities
+from .sleigh import (
+    TRANSITION,
+    body_point,
+    body_point_cs,
+    explicit_constants,
+    heading,
+    heading_from,
+    heading_offset,
+    point_c,
+    unit_velocities,
+)
 from .special import exp_parts, tanh_from
 
-__all__ = ["GRID_RTOL", "equally_spaced", "composite_gauss", "grid_states"]
+__all__ = ["GRID_RTOL", "equally_spaced", "ordinary_grid", "composite_gauss", "grid_states",
+           "explicit_grid_fields", "solution_states"]
 
 GRID_RTOL = 16.0 * 2.220446049250313e-16  # equally spaced to this relative rounding
 
@@ -165,56 +176,110 @@ def grid_states(A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0, t, 
     ``reaction`` ``(n, 4, m)`` receives ``k, p1, p2, lambda``; pass ``(0, 4)`` and ``(0, 4, m)`` arrays to skip
     them.
     """
-    n, m = omega.shape
     gamma = np.empty(TAIL_TERMS + 1, dtype=np.complex128)
-    for i in range(n):
-        sigma_c1, sigma_c2 = sigma[i] * c1[i], sigma[i] * c2[i]
-        width = panel_width(alpha[i], sigma_c1)
-        offset_phi = heading_offset(tau0[i], sigma_c1, alpha[i], phi0[i])
-        offset, scale = point_c(sigma[i], Z[i], L1[i], D[i])
-        line = Z[i] == 0.0
-        window, terms = _tails(alpha[i], sigma_c1, offset_phi, line, gamma)
-        first, last = _sample_fields(i, A[i], tau0[i], sigma[i], alpha[i], beta[i], sigma_c1, sigma_c2, offset_phi,
-                                     window, t, omega, v1, phi, x, physical, reaction)
-        lower, upper = -window, window
-        if terms > 0 and last > first and A[i] * (t[m - 1] - t[0]) / (m - 1) <= width:
-            # a fine grid: the run takes in the first samples past the window, whose drift the panels give for
-            # nothing, and the series continues from them (no Gauss rules to +-window)
-            first, last = max(first - 1, 0), min(last + 1, m - 1)
-            lower, upper = min(A[i] * t[first] + tau0[i], -window), max(A[i] * t[last] + tau0[i], window)
-        past_x, past_y, future_x, future_y = _drift_at_samples(
-            A[i], tau0[i], width, window, lower, upper, t, first, last, nodes, weights, antiderivative_t, sigma_c1,
-            alpha[i], offset_phi, line, beta[i], sigma_c2, x[i], y[i])
-        anchor_x, anchor_y = 0.0, 0.0  # int_{tau0}^{clamp(tau0)}: the series beyond the window, else C frozen
-        reach = 0.0
-        if terms > 0:
-            reach = tail_reach(gamma, window)
-            at_ahead = _tail_at(gamma, terms, upper, heading(upper, sigma_c1, alpha[i], offset_phi)[0])
-            at_behind = _tail_at(gamma, terms, lower, heading(lower, sigma_c1, alpha[i], offset_phi)[0])
-            past_x, past_y = past_x - at_behind[0], past_y - at_behind[1]  # R(T) = R(lo) + I-(T) - I-(lo)
-            future_x, future_y = future_x + at_ahead[0], future_y + at_ahead[1]  # R(T) = R(up) + I+(up) - I+(T)
-            if abs(tau0[i]) > window:  # int_{tau0}^{+-window} = I+(tau0) - I+(window), or I-(-window) - I-(tau0)
-                side = 1.0 if tau0[i] > 0.0 else -1.0
-                start = _tail_at(gamma, terms, tau0[i], phi0[i])
-                edge = _tail_at(gamma, terms, side * window, heading(side * window, sigma_c1, alpha[i], offset_phi)[0])
-                anchor_x, anchor_y = side * (start[0] - edge[0]), side * (start[1] - edge[1])
-        cx0, cy0 = body_point(x0[i], y0[i], phi0[i], offset)
-        cx0, cy0 = cx0 + scale * anchor_x, cy0 + scale * anchor_y
-        behind_end, ahead_start = first, last + 1
-        if first > last:  # no sample inside: those with T < 0 are behind
-            behind_end = 0
-            while behind_end < m and A[i] * t[behind_end] + tau0[i] < 0.0:
-                behind_end += 1
-            ahead_start = behind_end
-        tail = terms > 0
-        frame = (scale, cx0, cy0, -offset)
-        _place(i, 0, behind_end, 1.0, gamma, terms, reach, window, past_x, past_y, A[i], tau0[i],
-               beta[i], t, phi, x, y, frame, line, tail)
-        for k in range(behind_end, ahead_start):
-            x[i, k], y[i, k] = body_point_cs(scale * x[i, k] + cx0, scale * y[i, k] + cy0, math.cos(phi[i, k]),
-                                             math.sin(phi[i, k]), -offset)
-        _place(i, ahead_start, m, -1.0, gamma, terms, reach, window, future_x, future_y, A[i], tau0[i],
-               beta[i], t, phi, x, y, frame, line, tail)
+    for i in range(omega.shape[0]):
+        solution_states(i, A[i], tau0[i], sigma[i], alpha[i], beta[i], c1[i], c2[i], Z[i], L1[i], D[i], phi0[i],
+                        x0[i], y0[i], t, nodes, weights, antiderivative_t, omega, v1, phi, x, y, physical, reaction,
+                        gamma)
+
+
+@jit
+def ordinary_grid(t, largest, smallest):
+    """Whether the 1-D grid ``t`` has ends of magnitude at most ``largest``, steps of at least ``smallest`` (a NaN
+    step fails) and no nonzero time below ``smallest`` in magnitude, in one loop: the checks of
+    :func:`hydrosleigh._validate.time_grid` (``largest = MAX_MAGNITUDE``, ``smallest`` the smallest normal
+    number; a test holds the two to the same answers)."""
+    m = t.size
+    if m == 0 or not (abs(t[0]) <= largest and abs(t[m - 1]) <= largest):
+        return False
+    for k in range(m):
+        if (k + 1 < m and not t[k + 1] - t[k] >= smallest) or (t[k] != 0.0 and abs(t[k]) < smallest):
+            return False
+    return True
+
+
+@jit
+def explicit_grid_fields(J, L1, L2, M, Z, D, E, alpha, beta, c1, c2, energy_scale, physical, omega0, v10, phi0,
+                         x0, y0, t, largest, smallest, nodes, weights, antiderivative_t, fields):
+    """One exact trajectory from its initial data, in one call; whether it was written.
+
+    For a grid ``t`` (``(m,)``) that passes :func:`ordinary_grid` (with ``largest, smallest``) and is
+    :func:`equally_spaced`, and a transition of finite energy
+    (:func:`~hydrosleigh.kernels.sleigh.explicit_constants` of the normalised tensor ``J .. E``, its ``alpha ..
+    c2`` and ``energy_scale``), the rows of ``fields`` ``(13, m)`` get ``omega, v1, v2 (= 0), x, y, k, p1, p2,
+    lambda, phi`` (:func:`solution_states`, the momenta in the tensor of ``physical = (J, L2, M, sqrt D)``),
+    then ``t``, the energy ``H`` of the tensor before normalising, and 0 (the constraint residual). Otherwise
+    nothing is written and the caller takes the general path (which names what is wrong, if anything is)."""
+    if not (ordinary_grid(t, largest, smallest) and equally_spaced(t)):
+        return False
+    H, A, sigma, tau0, code = explicit_constants(J, L1, L2, M, Z, D, E, omega0, v10, energy_scale)
+    if code != TRANSITION or not (math.isfinite(H) and math.isfinite(A)):
+        return False
+    m = t.size
+    reaction_in = np.empty((1, 4))
+    reaction_in[0, 0], reaction_in[0, 1], reaction_in[0, 2], reaction_in[0, 3] = physical
+    gamma = np.empty(TAIL_TERMS + 1, dtype=np.complex128)
+    solution_states(0, A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0, t, nodes, weights,
+                    antiderivative_t, fields[0:1], fields[1:2], fields[9:10], fields[3:4], fields[4:5], reaction_in,
+                    fields[5:9].reshape((1, 4, m)), gamma)
+    for k in range(m):
+        fields[2, k], fields[10, k], fields[11, k], fields[12, k] = 0.0, t[k], H, 0.0
+    return True
+
+
+@jit
+def solution_states(i, A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0, t, nodes, weights,
+                    antiderivative_t, omega, v1, phi, x, y, physical, reaction, gamma):
+    """Row ``i`` of the outputs of :func:`grid_states` for the solution of the constants given (floats);
+    ``gamma``: a coefficient buffer (:func:`~hydrosleigh.kernels.drift_series.tail_coefficients`)."""
+    m = t.size
+    sigma_c1, sigma_c2 = sigma * c1, sigma * c2
+    width = panel_width(alpha, sigma_c1)
+    offset_phi = heading_offset(tau0, sigma_c1, alpha, phi0)
+    offset, scale = point_c(sigma, Z, L1, D)
+    line = Z == 0.0
+    window, terms = _tails(alpha, sigma_c1, offset_phi, line, gamma)
+    first, last = _sample_fields(i, A, tau0, sigma, alpha, beta, sigma_c1, sigma_c2, offset_phi, window, t, omega,
+                                 v1, phi, x, physical, reaction)
+    lower, upper = -window, window
+    if terms > 0 and last > first and A * (t[m - 1] - t[0]) / (m - 1) <= width:
+        # a fine grid: the run takes in the first samples past the window, whose drift the panels give for
+        # nothing, and the series continues from them (no Gauss rules to +-window)
+        first, last = max(first - 1, 0), min(last + 1, m - 1)
+        lower, upper = min(A * t[first] + tau0, -window), max(A * t[last] + tau0, window)
+    past_x, past_y, future_x, future_y = _drift_at_samples(
+        A, tau0, width, window, lower, upper, t, first, last, nodes, weights, antiderivative_t, sigma_c1, alpha,
+        offset_phi, line, beta, sigma_c2, x[i], y[i])
+    anchor_x, anchor_y = 0.0, 0.0  # int_{tau0}^{clamp(tau0)}: the series beyond the window, else C frozen
+    reach = 0.0
+    if terms > 0:
+        reach = tail_reach(gamma, window)
+        at_ahead = _tail_at(gamma, terms, upper, heading(upper, sigma_c1, alpha, offset_phi)[0])
+        at_behind = _tail_at(gamma, terms, lower, heading(lower, sigma_c1, alpha, offset_phi)[0])
+        past_x, past_y = past_x - at_behind[0], past_y - at_behind[1]  # R(T) = R(lo) + I-(T) - I-(lo)
+        future_x, future_y = future_x + at_ahead[0], future_y + at_ahead[1]  # R(T) = R(up) + I+(up) - I+(T)
+        if abs(tau0) > window:  # int_{tau0}^{+-window} = I+(tau0) - I+(window), or I-(-window) - I-(tau0)
+            side = 1.0 if tau0 > 0.0 else -1.0
+            start = _tail_at(gamma, terms, tau0, phi0)
+            edge = _tail_at(gamma, terms, side * window, heading(side * window, sigma_c1, alpha, offset_phi)[0])
+            anchor_x, anchor_y = side * (start[0] - edge[0]), side * (start[1] - edge[1])
+    cx0, cy0 = body_point(x0, y0, phi0, offset)
+    cx0, cy0 = cx0 + scale * anchor_x, cy0 + scale * anchor_y
+    behind_end, ahead_start = first, last + 1
+    if first > last:  # no sample inside: those with T < 0 are behind
+        behind_end = 0
+        while behind_end < m and A * t[behind_end] + tau0 < 0.0:
+            behind_end += 1
+        ahead_start = behind_end
+    tail = terms > 0
+    frame = (scale, cx0, cy0, -offset)
+    _place(i, 0, behind_end, 1.0, gamma, terms, reach, window, past_x, past_y, A, tau0, beta, t, phi, x, y, frame,
+           line, tail)
+    for k in range(behind_end, ahead_start):
+        x[i, k], y[i, k] = body_point_cs(scale * x[i, k] + cx0, scale * y[i, k] + cy0, math.cos(phi[i, k]),
+                                         math.sin(phi[i, k]), -offset)
+    _place(i, ahead_start, m, -1.0, gamma, terms, reach, window, future_x, future_y, A, tau0, beta, t, phi, x, y,
+           frame, line, tail)
 
 
 @jit
@@ -228,7 +293,7 @@ def _place(i, start, stop, side, h, terms, reach, window, edge_x, edge_y, A, tau
         cos_phi, sin_phi = math.cos(phi[i, k]), math.sin(phi[i, k])
         T = A * t[k] + tau0
         rx, ry = edge_x, edge_y
-        if tail:
+        if tail and abs(T) <= T_CUT:  # past T_CUT the drift left is below 1e-17 of the scale: C is frozen
             gx, gy = tail_drift(h, terms_at(terms, reach, abs(T) - window), x[i, k], -side, cos_phi, sin_phi)
             rx, ry = rx + side * gx, ry + side * gy
         px, py = body_point_cs(scale * rx + cx0, scale * ry + cy0, cos_phi, sin_phi, offset)

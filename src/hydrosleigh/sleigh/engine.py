@@ -34,7 +34,7 @@ import numpy as np
 from ..errors import HydrosleighError
 from ..kernels._jit import compiled, numba_available
 
-__all__ = ["AUTO_NUMBA_WORK", "ENGINES", "evaluate", "select_engine"]
+__all__ = ["AUTO_NUMBA_WORK", "ENGINES", "evaluate", "runs_compiled", "select_engine"]
 
 ENGINES = ("auto", "numpy", "numba")
 AUTO_NUMBA_WORK = {"asymptotics": 2_000_000, "trajectories": 4_000_000, "trajectory": 10_000_000,
@@ -55,12 +55,20 @@ def select_engine(engine: str, work: int, kind: str = "asymptotics") -> str:
     if engine not in ENGINES:
         raise HydrosleighError(f"engine must be 'auto', 'numpy' or 'numba', got {engine!r}")
     if engine == "auto":
-        return "numba" if work >= AUTO_NUMBA_WORK[kind] and numba_available() else "numpy"
+        return "numba" if runs_compiled(engine, work, kind) else "numpy"
     if engine == "numba" and not numba_available():
         from .._optional import import_optional
 
         import_optional("numba", extra="fast", purpose="the compiled engine (engine='numba')")
     return engine
+
+
+def runs_compiled(engine, work: int, kind: str = "asymptotics") -> bool:
+    """Whether :func:`select_engine` gives ``"numba"`` for these arguments, without raising (``False`` where
+    it would raise)."""
+    if engine == "numba" or (engine == "auto" and work >= AUTO_NUMBA_WORK[kind]):
+        return numba_available()
+    return False
 
 
 def evaluate(kernel, engine: str, *args):

@@ -21,6 +21,7 @@ from ..kernels import circulation, circulation_paths
 from ..kernels import sleigh as kernel_sleigh
 from .asymptotics import Asymptotics, asymptotic_data, has_invariant_measure
 from .centres import limit_centres
+from .compiled_path import trajectory_fields
 from .explicit import TRANSITION, ExplicitSolution, explicit_solution
 from .planar_inertia import PlanarInertia
 from .trajectory import exact_fields, exact_state
@@ -185,6 +186,10 @@ class PlanarSleigh(SleighFields):
         ``engine`` selects its backend (:mod:`hydrosleigh.sleigh.engine`). ``method="numeric"`` integrates the
         EPS equations with the core engine (``options`` go to :func:`hydrosleigh.simulate.integrate`).
         """
+        if method == "exact" and not options and self.kappa == 0.0:  # the compiled engine in one call
+            fields = trajectory_fields(self.inertia, omega0, v10, t, phi0, x0, y0, engine)
+            if fields is not None:
+                return PlanarTrajectory._of_fields(**fields, method="exact")
         t = time_grid(t)
         x0, y0 = finite_float(x0, "x0"), finite_float(y0, "y0")
         if method == "numeric":

@@ -44,7 +44,7 @@ from .engine import select_engine
 from .records import Regime, SolutionArrays
 
 __all__ = ["NODE_BUDGET", "T_CUT", "exact_configuration", "exact_fields", "exact_state", "near_classical",
-           "transition_states"]
+           "physical_constants", "transition_states"]
 
 T_CUT = kp.T_CUT
 NODE_BUDGET = 1 << 20  # integrand nodes evaluated at once (bounded memory for batches of any mix)
@@ -256,16 +256,8 @@ def exact_fields(sol, t, x0: float = 0.0, y0: float = 0.0, engine: str = "auto")
     The compiled engine writes into these arrays directly."""
     t = np.asarray(t, dtype=np.float64)
     engine = select_engine(engine, t.size, "trajectory")
-    m = t.size
-    inertia, n = sol.inertia, sol.inertia.normalised
-    physical = (inertia.J, inertia.L2, inertia.M, math.sqrt(inertia.normalised_constants[0]) * n.scale)
-    # column-major: each field is a contiguous column, so that the compiled loop writes into C-contiguous views
-    # and the single case uses the batch path's compiled signature (a strided one would be compiled again);
-    # one block for all: one fresh mapping (huge pages from 4 MB), not four, so far fewer page faults at 1e5
-    # samples and more (the fields keep the block alive together, as the trajectory does)
-    block = np.empty((m, 10), order="F")
-    xi, position, momenta, column = block[:, :3], block[:, 3:5], block[:, 5:9], block[:, 9]
-    xi[:, 2] = 0.0
+    physical = physical_constants(sol.inertia)
+    xi, position, momenta, column = _field_block(t.size)
     if sol.regime != Regime.TRANSITION:
         phi, position[:, 0], position[:, 1] = ks.uniform_motion(sol.omega0, sol.v10, t, sol.phi0, x0, y0)
         xi[:, 0], xi[:, 1] = sol.omega0, sol.v10
@@ -301,6 +293,26 @@ def exact_fields(sol, t, x0: float = 0.0, y0: float = 0.0, engine: str = "auto")
     for k in range(4):
         momenta[:, k] = reaction[k]
     return xi, momenta[:, :3], momenta[:, 3:], phi, position
+
+
+
+def physical_constants(inertia) -> tuple:
+    """``J, L2, M, sqrt D`` of the tensor: the momenta and the reaction (:mod:`hydrosleigh.kernels.reaction`)
+    are wanted in it, not in the normalised one."""
+    return inertia.J, inertia.L2, inertia.M, math.sqrt(inertia.normalised_constants[0]) * inertia.normalised.scale
+
+
+def _field_block(m: int):
+    """``xi`` ``(m, 3)`` (``v2 = 0``), ``position`` ``(m, 2)``, momenta and multiplier ``(m, 4)``, ``phi`` ``(m,)``:
+    views of one block."""
+    # column-major: each field is a contiguous column, so that the compiled loop writes into C-contiguous views
+    # and the single case uses the batch path's compiled signature (a strided one would be compiled again);
+    # one block for all: one fresh mapping (huge pages from 4 MB), not four, so far fewer page faults at 1e5
+    # samples and more (the fields keep the block alive together, as the trajectory does)
+    block = np.empty((m, 10), order="F")
+    xi = block[:, :3]
+    xi[:, 2] = 0.0
+    return xi, block[:, 3:5], block[:, 5:9], block[:, 9]
 
 
 def _numpy_reaction(sol: SolutionArrays, t: np.ndarray, physical):

@@ -1,0 +1,72 @@
+"""The compiled engine's path for one exact trajectory: the initial data to every field in one compiled call.
+
+:func:`hydrosleigh.kernels.samples.explicit_grid_fields` checks the grid, finds the explicit solution
+(eqs. (20), (21) of [1]_) and writes the fields of :func:`~hydrosleigh.sleigh.trajectory.exact_fields`, the
+times, the energy and the constraint residual into one block, so that the Python around the kernel is a few
+checks of floats (about 10 us per call, against 40 us through ``explicit_solution`` and ``exact_fields``, and
+more when the interpreter's caches are cold). It takes the common case only: numbers of type ``float``,
+``int`` or ``numpy.float64`` within range, a C-contiguous float64 grid, a transition of finite energy on an
+equally spaced grid, a tensor that is not near-classical (:func:`~hydrosleigh.sleigh.trajectory.near_classical`).
+Everything else, bad input included, gets ``None`` and takes the general path, which names any error. The
+values are those of the general path with ``engine="numba"`` (the same kernels), up to the last bit of
+``tau0``: compiled, ``arcsinh`` is the C library's, which rounds differently from NumPy's in about one case
+in twelve (``tests/sleigh/test_compiled_path.py``).
+
+References
+----------
+.. [1] Yu. N. Fedorov and L. C. Garcia-Naranjo, "The hydrodynamic Chaplygin sleigh",
+   J. Phys. A: Math. Theor. 43 (2010) 434013, arXiv:1004.4484.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .._validate import _TINY_FLOAT, MAX_MAGNITUDE
+from ..kernels import samples as ksm
+from ..kernels._jit import compiled
+from . import quadrature as q
+from .engine import runs_compiled
+from .trajectory import near_classical, physical_constants
+
+__all__ = ["FIELD_ROWS", "trajectory_fields"]
+
+#: the rows of the block the kernel fills, as the fields of :class:`~hydrosleigh._types.PlanarTrajectory`
+FIELD_ROWS = {"xi": slice(0, 3), "position": slice(3, 5), "mu": slice(5, 8), "multipliers": slice(8, 9),
+              "orientation": 9, "t": 10, "energy": 11, "constraint_residual": slice(12, 13)}
+
+
+def trajectory_fields(inertia, omega0, v10, t, phi0, x0, y0, engine) -> dict | None:
+    """The fields of the exact :class:`~hydrosleigh._types.PlanarTrajectory` (but ``method``) of the sleigh of
+    ``inertia`` (a :class:`~hydrosleigh.sleigh.planar_inertia.PlanarInertia`) from ``(omega0, v10, phi0, x0,
+    y0)`` at ``t = 0``, sampled at ``t``, when ``engine`` resolves to ``"numba"`` and the compiled call applies
+    (module docstring); else ``None``. Raises nothing of its own."""
+    if not (type(t) is np.ndarray and t.dtype == np.float64 and t.ndim == 1 and t.flags.c_contiguous
+            and runs_compiled(engine, t.size, "trajectory")):
+        return None
+    values = [_plain_float(v) for v in (omega0, v10, phi0, x0, y0)]
+    if None in values or any(v != 0.0 and abs(v) < _TINY_FLOAT for v in values[:2]):
+        return None
+    n = inertia.normalised
+    D, E, alpha, beta, c1, c2 = inertia.normalised_constants
+    if near_classical(beta, c2, n.Z, n.L1):
+        return None
+    # column-major: each field a contiguous column, as exact_fields lays them out
+    block = np.empty((t.size, 13), order="F")
+    if not compiled(ksm.explicit_grid_fields)(n.J, n.L1, n.L2, n.M, n.Z, D, E, alpha, beta, c1, c2, n.scale,
+                                              physical_constants(inertia), *values, t, MAX_MAGNITUDE, _TINY_FLOAT,
+                                              q.NODES, q.WEIGHTS, q.ANTIDERIVATIVE_T, block.T):
+        return None
+    return {name: block[:, rows] for name, rows in FIELD_ROWS.items()}
+
+
+_PLAIN = (float, int, np.float64)
+
+
+def _plain_float(value) -> float | None:
+    """``value`` as a float if it is a float, an int or a ``numpy.float64`` of at most ``MAX_MAGNITUDE`` in
+    magnitude (NaN and infinities fail), else ``None``: a part of what
+    :func:`~hydrosleigh._validate.finite_float` accepts."""
+    if type(value) in _PLAIN and abs(value) <= MAX_MAGNITUDE:
+        return float(value)
+    return None
