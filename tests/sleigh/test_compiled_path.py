@@ -53,9 +53,13 @@ def test_one_call_equals_the_general_path(tensor):
     for omega0, v10 in INITIAL:
         sol = sleigh.solution(omega0, v10, 0.3)
         for t in _grids(sol.A, sol.time_shift):
-            fields = compiled_path.trajectory_fields(sleigh.inertia, omega0, v10, t, 0.3, 1.0, -2.0, "numba")
-            if fields is None:
+            constants = compiled_path.kernel_constants(sleigh.inertia)
+            result = None if constants is None else compiled_path.trajectory(constants, omega0, v10, t, 0.3, 1.0,
+                                                                             -2.0, "numba")
+            if result is None:
                 continue
+            fields = {name: getattr(result, name) for name in ("t", "xi", "mu", "multipliers", "orientation",
+                                                               "position", "energy", "constraint_residual")}
             taken += 1
             want = _general(sleigh, omega0, v10, t, 0.3, 1.0, -2.0)
             np.testing.assert_array_equal(fields["t"], t)
@@ -81,10 +85,10 @@ def test_one_call_equals_the_general_path(tensor):
 
 def test_declines_what_it_does_not_take():
     sleigh = PlanarSleigh(PlanarInertia(**BASE))
-    inertia, t = sleigh.inertia, np.linspace(-3.0, 3.0, 31)
-    take = compiled_path.trajectory_fields
-    assert take(inertia, 0.3, -1.0, t, 0.0, 0.0, 0.0, "numba") is not None
-    assert take(inertia, np.float64(0.3), -1, t, 0, 0, 0.0, "numba") is not None  # int and numpy.float64
+    constants, t = compiled_path.kernel_constants(sleigh.inertia), np.linspace(-3.0, 3.0, 31)
+    take = compiled_path.trajectory
+    assert take(constants, 0.3, -1.0, t, 0.0, 0.0, 0.0, "numba") is not None
+    assert take(constants, np.float64(0.3), -1, t, 0, 0, 0.0, "numba") is not None  # int and numpy.float64
     declined = [
         (0.3, -1.0, t, "numpy"), (0.3, -1.0, t, "auto"),  # 31 samples: auto is NumPy
         (0.3, -1.0, list(t), "numba"), (0.3, -1.0, t.astype(np.float32), "numba"),
@@ -98,9 +102,9 @@ def test_declines_what_it_does_not_take():
         (1e200, 1e200, t, "numba"),
     ]
     for omega0, v10, grid, engine in declined:
-        assert take(inertia, omega0, v10, grid, 0.0, 0.0, 0.0, engine) is None, (omega0, v10, engine)
+        assert take(constants, omega0, v10, grid, 0.0, 0.0, 0.0, engine) is None, (omega0, v10, engine)
     for phi0, x0, y0 in (("0", 0.0, 0.0), (0.0, np.inf, 0.0), (0.0, 0.0, None)):
-        assert take(inertia, 0.3, -1.0, t, phi0, x0, y0, "numba") is None
+        assert take(constants, 0.3, -1.0, t, phi0, x0, y0, "numba") is None
 
 
 def test_errors_are_the_general_paths():

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .._types import PlanarTrajectory
 from .._validate import _TINY_FLOAT, MAX_MAGNITUDE
 from ..kernels import samples as ksm
 from ..kernels._jit import compiled
@@ -29,35 +30,40 @@ from . import quadrature as q
 from .engine import runs_compiled
 from .trajectory import near_classical, physical_constants
 
-__all__ = ["FIELD_ROWS", "trajectory_fields"]
-
-#: the rows of the block the kernel fills, as the fields of :class:`~hydrosleigh._types.PlanarTrajectory`
-FIELD_ROWS = {"xi": slice(0, 3), "position": slice(3, 5), "mu": slice(5, 8), "multipliers": slice(8, 9),
-              "orientation": 9, "t": 10, "energy": 11, "constraint_residual": slice(12, 13)}
+__all__ = ["kernel_constants", "trajectory"]
 
 
-def trajectory_fields(inertia, omega0, v10, t, phi0, x0, y0, engine) -> dict | None:
-    """The fields of the exact :class:`~hydrosleigh._types.PlanarTrajectory` (but ``method``) of the sleigh of
-    ``inertia`` (a :class:`~hydrosleigh.sleigh.planar_inertia.PlanarInertia`) from ``(omega0, v10, phi0, x0,
-    y0)`` at ``t = 0``, sampled at ``t``, when ``engine`` resolves to ``"numba"`` and the compiled call applies
-    (module docstring); else ``None``. Raises nothing of its own."""
-    if not (type(t) is np.ndarray and t.dtype == np.float64 and t.ndim == 1 and t.flags.c_contiguous
-            and runs_compiled(engine, t.size, "trajectory")):
-        return None
-    values = [_plain_float(v) for v in (omega0, v10, phi0, x0, y0)]
-    if None in values or any(v != 0.0 and abs(v) < _TINY_FLOAT for v in values[:2]):
-        return None
+def kernel_constants(inertia) -> tuple | None:
+    """The arguments of :func:`~hydrosleigh.kernels.samples.explicit_grid_fields` that depend on the tensor only
+    (a :class:`~hydrosleigh.sleigh.planar_inertia.PlanarInertia`), or ``None`` for a near-classical tensor,
+    which the general path takes (computed once per sleigh)."""
     n = inertia.normalised
     D, E, alpha, beta, c1, c2 = inertia.normalised_constants
     if near_classical(beta, c2, n.Z, n.L1):
         return None
+    return (n.J, n.L1, n.L2, n.M, n.Z, D, E, alpha, beta, c1, c2, n.scale, physical_constants(inertia))
+
+
+def trajectory(constants: tuple, omega0, v10, t, phi0, x0, y0, engine) -> PlanarTrajectory | None:
+    """The exact :class:`~hydrosleigh._types.PlanarTrajectory` from ``(omega0, v10, phi0, x0, y0)`` at ``t = 0``,
+    sampled at ``t``, of the sleigh whose tensor gave ``constants`` (:func:`kernel_constants`), when ``engine``
+    resolves to ``"numba"`` and the compiled call applies (module docstring); else ``None``. Raises nothing of
+    its own."""
+    if not (type(t) is np.ndarray and t.dtype == np.float64 and t.ndim == 1 and t.flags.c_contiguous
+            and runs_compiled(engine, t.size, "trajectory")):
+        return None
+    values = tuple(map(_plain_float, (omega0, v10, phi0, x0, y0)))
+    if None in values or 0.0 < abs(values[0]) < _TINY_FLOAT or 0.0 < abs(values[1]) < _TINY_FLOAT:
+        return None
     # column-major: each field a contiguous column, as exact_fields lays them out
     block = np.empty((t.size, 13), order="F")
-    if not compiled(ksm.explicit_grid_fields)(n.J, n.L1, n.L2, n.M, n.Z, D, E, alpha, beta, c1, c2, n.scale,
-                                              physical_constants(inertia), *values, t, MAX_MAGNITUDE, _TINY_FLOAT,
-                                              q.NODES, q.WEIGHTS, q.ANTIDERIVATIVE_T, block.T):
+    if not compiled(ksm.explicit_grid_fields)(*constants, *values, t, MAX_MAGNITUDE, _TINY_FLOAT, q.NODES,
+                                              q.WEIGHTS, q.ANTIDERIVATIVE_T, block.T):
         return None
-    return {name: block[:, rows] for name, rows in FIELD_ROWS.items()}
+    return PlanarTrajectory._of_fields(t=block[:, 10], xi=block[:, :3], mu=block[:, 5:8],
+                                       multipliers=block[:, 8:9], orientation=block[:, 9],
+                                       position=block[:, 3:5], energy=block[:, 11],
+                                       constraint_residual=block[:, 12:], method="exact")
 
 
 _PLAIN = (float, int, np.float64)

@@ -19,9 +19,9 @@ from .._validate import finite_float, finite_vector, time_grid
 from ..errors import HydrosleighError
 from ..kernels import circulation, circulation_paths
 from ..kernels import sleigh as kernel_sleigh
+from . import compiled_path
 from .asymptotics import Asymptotics, asymptotic_data, has_invariant_measure
 from .centres import limit_centres
-from .compiled_path import trajectory_fields
 from .explicit import TRANSITION, ExplicitSolution, explicit_solution
 from .planar_inertia import PlanarInertia
 from .trajectory import exact_fields, exact_state
@@ -177,6 +177,12 @@ class PlanarSleigh(SleighFields):
 
         return system.with_forces(GyroscopicForce(circulation.gyroscopic_matrix(self.kappa, *self.conformal_center)))
 
+    @functools.cached_property
+    def _compiled_constants(self) -> tuple | None:
+        """The tensor's arguments of the compiled one-call trajectory (:mod:`hydrosleigh.sleigh.compiled_path`),
+        or ``None`` where that path does not apply (circulation, near-classical tensors)."""
+        return compiled_path.kernel_constants(self.inertia) if self.kappa == 0.0 else None
+
     def trajectory(self, omega0, v10, t, phi0=0.0, x0=0.0, y0=0.0, method="exact", *, engine="auto",
                    **options) -> PlanarTrajectory:
         """The motion sampled at ``t`` from the state at ``t = 0``.
@@ -186,10 +192,10 @@ class PlanarSleigh(SleighFields):
         ``engine`` selects its backend (:mod:`hydrosleigh.sleigh.engine`). ``method="numeric"`` integrates the
         EPS equations with the core engine (``options`` go to :func:`hydrosleigh.simulate.integrate`).
         """
-        if method == "exact" and not options and self.kappa == 0.0:  # the compiled engine in one call
-            fields = trajectory_fields(self.inertia, omega0, v10, t, phi0, x0, y0, engine)
-            if fields is not None:
-                return PlanarTrajectory._of_fields(**fields, method="exact")
+        if method == "exact" and not options and self._compiled_constants is not None:  # numba: one call
+            result = compiled_path.trajectory(self._compiled_constants, omega0, v10, t, phi0, x0, y0, engine)
+            if result is not None:
+                return result
         t = time_grid(t)
         x0, y0 = finite_float(x0, "x0"), finite_float(y0, "y0")
         if method == "numeric":
