@@ -81,11 +81,26 @@ def recurrence_factors(c, alpha):
 @jit
 def next_coefficient(k, factors, g1, g2, g3, g4):
     """``gamma_k`` from ``gamma_{k-1} .. gamma_{k-4}`` (``g1 .. g4``) by the module's recurrence (``k >= 1``),
-    with ``factors`` from :func:`recurrence_factors`."""
+    with ``factors`` from :func:`recurrence_factors`. The inputs are not modified; on arrays the result is a new
+    array."""
     ia, four_ic, six_ia, alpha2 = factors
-    source = -4.0 if k == 1 else (4.0 if k == 3 else 0.0)
-    inverse = (-k - ia) * (1.0 / (k * k + alpha2))  # 1 / (i alpha - k) without a complex division
-    return (source - four_ic * (g1 - g3) + six_ia * g2 - (ia + (k - 4.0)) * g4) * inverse
+    # the sum (source - 4ic (g1 - g3) + 6i alpha g2 - (i alpha + k - 4) g4) / (i alpha - k), in that order, with
+    # in-place steps on arrays: a third fewer passes over the data than the plain expression, the same bits
+    drift = g1 - g3
+    drift *= four_ic
+    if k == 1 or k == 3:
+        total = (-4.0 if k == 1 else 4.0) - drift
+        total += six_ia * g2
+    else:  # (0 - x) + y is y - x exactly: the zero source costs no pass
+        total = six_ia * g2
+        total -= drift
+    back = ia + (k - 4.0)
+    back *= g4
+    total -= back
+    inverse = -k - ia  # 1 / (i alpha - k) without a complex division
+    inverse *= 1.0 / (k * k + alpha2)
+    total *= inverse
+    return total
 
 
 @jit
@@ -180,8 +195,9 @@ def limit_sums(c, alpha, z_signed):
     ``TERM_TOLERANCE`` after :data:`MAX_TERMS` terms, or where one exceeded :data:`LARGEST_TERM`."""
     zero = 0.0j * (c + alpha + z_signed)
     g1, g2, g3, g4 = zero, zero, zero, zero
-    odd, at_z = zero, zero
-    power, power_z = Z_HALF, z_signed + 0.0 * zero.real  # Z_HALF^k is the same for every solution: a float
+    odd, at_z = zero * 1.0, zero * 1.0  # own arrays (the sums are updated in place), the same bits
+    z_complex = z_signed + zero  # the powers of z as complex numbers: no mixed-type product per term
+    power, power_z = Z_HALF, z_complex * 1.0  # Z_HALF^k is the same for every solution: a float
     converged = zero.real > 0.0
     largest = 0.0 * zero.real
     factors = recurrence_factors(c, alpha)
@@ -189,16 +205,21 @@ def limit_sums(c, alpha, z_signed):
         g = next_coefficient(k, factors, g1, g2, g3, g4)
         g1, g2, g3, g4 = g, g1, g2, g3
         if k % 2 == 1:
-            odd = odd + g * power
-        at_z = at_z + g * power_z
-        if k % CHECK_EVERY >= CHECK_EVERY - 2:  # two consecutive terms (for c = 0 the even ones vanish)
-            size = np.abs(g) * power
+            odd += g * power
+        at_z += g * power_z
+        phase = k % CHECK_EVERY
+        if phase >= CHECK_EVERY - 2:  # two consecutive terms (for c = 0 the even ones vanish)
+            size = np.abs(g)
+            size *= power
             largest = np.maximum(largest, size)
-            converged = (size <= TERM_TOLERANCE) & (converged | (k % CHECK_EVERY == CHECK_EVERY - 2))
-            if k % CHECK_EVERY == CHECK_EVERY - 1 and every(converged):
-                break
+            if phase == CHECK_EVERY - 2:
+                converged = size <= TERM_TOLERANCE
+            else:
+                converged &= size <= TERM_TOLERANCE
+                if every(converged):
+                    break
         power = power * Z_HALF
-        power_z = power_z * z_signed
+        power_z *= z_complex
     return odd, at_z, converged & (largest <= LARGEST_TERM)
 
 
