@@ -155,7 +155,7 @@ def small(sleigh) -> list[dict]:
                      "numba": lambda: sleigh.trajectory(OMEGA0, V10, t, engine="numba")}, rounds=200)
     return [row("exact trajectory, 11 samples, span +-30", f"PlanarSleigh.trajectory(engine={e!r})", s[e],
                 "the same call at rest (Python overhead)", s["rest"], "<= overhead + 20 us",
-                note=f"+{1e6 * (s[e] - s['rest']):.0f} us over the overhead") for e in ("numpy", "numba")]
+                note=f"{1e6 * (s[e] - s['rest']):+.0f} us over the overhead") for e in ("numpy", "numba")]
 
 
 def big(sleigh) -> list[dict]:

@@ -83,6 +83,12 @@ def test_one_call_equals_the_general_path(tensor):
     assert (taken == 0) if near else (taken >= 20)  # near-classical tensors take the general path
 
 
+def _read_only(t):
+    t = t.copy()
+    t.flags.writeable = False
+    return t
+
+
 def test_declines_what_it_does_not_take():
     sleigh = PlanarSleigh(PlanarInertia(**BASE))
     constants, t = compiled_path.kernel_constants(sleigh.inertia), np.linspace(-3.0, 3.0, 31)
@@ -93,6 +99,7 @@ def test_declines_what_it_does_not_take():
         (0.3, -1.0, t, "numpy"), (0.3, -1.0, t, "auto"),  # 31 samples: auto is NumPy
         (0.3, -1.0, list(t), "numba"), (0.3, -1.0, t.astype(np.float32), "numba"),
         (0.3, -1.0, np.linspace(-3.0, 3.0, 61)[::2], "numba"),  # not contiguous
+        (0.3, -1.0, _read_only(t), "numba"),  # numba would compile a version for read-only arrays
         (0.3, -1.0, np.array([-1.0, 0.0, 2.0]), "numba"),  # not equally spaced
         (0.3, -1.0, np.array([0.0, np.nan, 2.0]), "numba"), (0.3, -1.0, np.array([1.0, 0.5]), "numba"),
         ("0.3", -1.0, t, "numba"), (True, -1.0, t, "numba"), (np.nan, -1.0, t, "numba"), (0.3, 1e51, t, "numba"),

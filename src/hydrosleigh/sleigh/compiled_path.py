@@ -3,14 +3,17 @@
 :func:`hydrosleigh.kernels.samples.explicit_grid_fields` checks the grid, finds the explicit solution
 (eqs. (20), (21) of [1]_) and writes the fields of :func:`~hydrosleigh.sleigh.trajectory.exact_fields`, the
 times, the energy and the constraint residual into one block, so that the Python around the kernel is a few
-checks of floats (about 10 us per call, against 40 us through ``explicit_solution`` and ``exact_fields``, and
-more when the interpreter's caches are cold). It takes the common case only: numbers of type ``float``,
-``int`` or ``numpy.float64`` within range, a C-contiguous float64 grid, a transition of finite energy on an
-equally spaced grid, a tensor that is not near-classical (:func:`~hydrosleigh.sleigh.trajectory.near_classical`).
-Everything else, bad input included, gets ``None`` and takes the general path, which names any error. The
-values are those of the general path with ``engine="numba"`` (the same kernels), up to the last bit of
-``tau0``: compiled, ``arcsinh`` is the C library's, which rounds differently from NumPy's in about one case
-in twelve (``tests/sleigh/test_compiled_path.py``).
+checks of floats: a whole 11-sample trajectory takes about 12 us, against 42 us through ``explicit_solution``
+and ``exact_fields`` (and the difference grows when the interpreter's caches are cold, as between other work).
+
+It takes the common case only: numbers of type ``float``, ``int`` or ``numpy.float64`` within range, a
+writeable C-contiguous float64 grid (numba would compile a version of its own for any other array type), a
+transition of finite energy on an equally spaced grid, a tensor that is not near-classical
+(:func:`~hydrosleigh.sleigh.trajectory.near_classical`). Everything else, bad input included, gets ``None``
+and takes the general path, which names any error. The values are those of the general path with
+``engine="numba"`` (the same kernels), up to the last bit of ``tau0``: compiled, ``arcsinh`` is the C
+library's, which rounds differently from NumPy's in about one case in twelve
+(``tests/sleigh/test_compiled_path.py``).
 
 References
 ----------
@@ -49,7 +52,10 @@ def trajectory(constants: tuple, omega0, v10, t, phi0, x0, y0, engine) -> Planar
     sampled at ``t``, of the sleigh whose tensor gave ``constants`` (:func:`kernel_constants`), when ``engine``
     resolves to ``"numba"`` and the compiled call applies (module docstring); else ``None``. Raises nothing of
     its own."""
-    if not (type(t) is np.ndarray and t.dtype == np.float64 and t.ndim == 1 and t.flags.c_contiguous
+    # numba compiles another version for each array type: a read-only or strided grid takes the general path,
+    # which copies it, rather than a compilation of its own
+    flags = t.flags if type(t) is np.ndarray else None
+    if not (flags is not None and t.dtype == np.float64 and t.ndim == 1 and flags.c_contiguous and flags.writeable
             and runs_compiled(engine, t.size, "trajectory")):
         return None
     values = tuple(map(_plain_float, (omega0, v10, phi0, x0, y0)))
