@@ -49,9 +49,9 @@ def run() -> list[dict]:
     part = sol.take(np.arange(QUADRATURE))
     quadrature_s, quadrature = best_time(lambda: trajectory.limit_centres(part, "numpy"), repeats=1)
     quadrature_s *= len(sol) / QUADRATURE
-    floor_s, series = best_time(lambda: centres._series(sol, "numpy"), repeats=3)
+    floor_s, series = best_time(lambda: _floor(sol), repeats=3)
     radius = np.maximum(1.0, np.abs(sol.L1 / sol.Z))[:QUADRATURE, None]
-    agreement = float(np.max(np.abs(series[0][:QUADRATURE] - quadrature) / radius))
+    agreement = float(np.max(np.abs(series[:QUADRATURE] - quadrature) / radius))
     rows = []
     for engine in _engines(inertias[:10], omega0[:10], v10[:10]):
         seconds, out = best_time(lambda e=engine: batch.asymptotics(inertias, omega0, v10, engine=e), repeats=3,
@@ -71,6 +71,13 @@ def run() -> list[dict]:
                     "the whole batch.asymptotics(omega0, v10), NumPy", rows[0]["seconds"], "the floor",
                     note=f"{len(sol) / floor_s:.2e} pairs/s"))
     return rows
+
+
+def _floor(sol):
+    """The series kernel alone (``sleigh.centres._series``, NumPy) into a ``(4, n)`` array: ``(n, 4)`` centres."""
+    out = np.empty((4, len(sol)))
+    centres._series(sol, "numpy", out)
+    return out.T
 
 
 def _engines(*args) -> list[str]:

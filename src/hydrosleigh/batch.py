@@ -132,13 +132,16 @@ class _Cases:
                               t.Z[rows], t.L1[rows], k[0][rows], self.phi0[rows], self.x0[rows], self.y0[rows])
 
 
-def _cases(tensors: v.NormalisedTensors, omega0, v10, phi0, x0, y0) -> _Cases:
+def _cases(tensors: v.NormalisedTensors, omega0, v10, phi0, x0, y0, constants=None) -> _Cases:
+    """The cases of ``tensors`` and their initial data; ``constants``, if given, are their ``D, E, alpha, beta,
+    c1, c2`` already computed (and checked) by :func:`hydrosleigh.kernels.sleigh.solution_constants`."""
     n = len(tensors)
     omega0, v10 = v.per_case(omega0, n, "omega0", normal=True), v.per_case(v10, n, "v10", normal=True)
     phi0, x0, y0 = (v.per_case(value, n, name) for value, name in ((phi0, "phi0"), (x0, "x0"), (y0, "y0")))
     t = tensors
-    constants = evaluate(ks.solution_constants, "numpy", t.J, t.L1, t.L2, t.M, t.Z)
-    check_line_energy(constants[1], "inertias")
+    if constants is None:
+        constants = evaluate(ks.solution_constants, "numpy", t.J, t.L1, t.L2, t.M, t.Z)
+        check_line_energy(constants[1], "inertias")
     solution = evaluate(ks.explicit_constants, "numpy", t.J, t.L1, t.L2, t.M, t.Z, constants[0], constants[1],
                         omega0, v10, 1.0 if t.unit else t.scale)
     cases = _Cases(t, constants, solution, omega0, v10, phi0, x0, y0)
@@ -355,7 +358,9 @@ def asymptotics(inertias, omega0=None, v10=None, phi0=0.0, x0=0.0, y0=0.0, *, en
     out = {name: out[name] for name in ASYMPTOTIC_FIELDS}
     if omega0 is None:
         return out
-    cases = _cases(tensors, omega0, v10, phi0, x0, y0)
+    # the constants of the fields above (solution_constants of the same normalised tensors), not computed again
+    constants = tuple(fields[name] for name in ("D", "E", "alpha", "beta", "c1", "c2"))
+    cases = _cases(tensors, omega0, v10, phi0, x0, y0, constants)
     _, A, sigma, tau0, _ = cases.solution
     regime = cases.regime
     moving = regime == TRANSITION
@@ -363,12 +368,17 @@ def asymptotics(inertias, omega0=None, v10=None, phi0=0.0, x0=0.0, y0=0.0, *, en
                time_shift=np.where(moving, -tau0 / np.where(moving, A, 1.0), 0.0))
     signed = moving & ~np.isnan(out["turning_angle"])
     out["turning_angle"] = np.where(signed, sigma * out["c1"] * np.pi, out["turning_angle"])
-    centres = np.full((n, 4), np.nan)
-    rows = np.flatnonzero(moving & (tensors.Z != 0.0))
-    if rows.size:
-        centres[rows] = limit_centres(cases.record(rows), engine)
+    centres = np.empty((4, n))  # one contiguous row per field
+    with_centres = moving & (tensors.Z != 0.0)
+    if with_centres.all():  # the usual batch: the solutions' arrays are used in place, not gathered
+        limit_centres(cases.record(slice(None)), engine, centres)
+    else:
+        centres.fill(np.nan)
+        rows = np.flatnonzero(with_centres)
+        if rows.size:
+            centres[:, rows] = limit_centres(cases.record(rows), engine).T
     for k, name in enumerate(INITIAL_FIELDS[5:]):
-        out[name] = centres[:, k]
+        out[name] = centres[k]
     return out
 
 

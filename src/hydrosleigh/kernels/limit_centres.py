@@ -39,11 +39,15 @@ def limit_drifts(tau0, sigma_c1, alpha, phi0):
     docstring) and whether the series converged."""
     sign = where(tau0 < 0.0, -1.0, 1.0)
     odd, at_z, converged = limit_sums(sigma_c1, alpha, sign * z_of(np.exp(-np.abs(tau0))))
-    phi_zero = heading(0.0 * tau0, sigma_c1, alpha, heading_offset(tau0, sigma_c1, alpha, phi0))[0]
+    # the heading at T = 0 from the scalar 0.0: the same values as from an array of zeros (gd(+-0) = +-0 adds
+    # nothing), without a pass over the data for each of its dozen operations
+    phi_zero = heading(0.0, sigma_c1, alpha, heading_offset(tau0, sigma_c1, alpha, phi0))[0]
     whole = 2.0 * np.exp(1j * phi_zero) * odd  # I(-inf, inf)
     part = np.exp(1j * phi0) * at_z  # I(tau0, inf) for tau0 >= 0, I(tau0, -inf) for tau0 < 0
-    future = part + where(tau0 < 0.0, whole, 0.0 * whole)
-    past = part - where(tau0 < 0.0, 0.0 * whole, whole)
+    nothing = 0.0 * whole
+    before = tau0 < 0.0
+    future = part + where(before, whole, nothing)
+    past = part - where(before, nothing, whole)
     return past, future, converged
 
 
@@ -60,8 +64,8 @@ def limit_centre_points(A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0,
 
 @jit
 def limit_centre_rows(A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0, out, converged):
-    """:func:`limit_centre_points` of ``n`` solutions into ``out`` ``(n, 4)`` and ``converged`` ``(n,)``
-    (the compiled engine's loop)."""
+    """:func:`limit_centre_points` of ``n`` solutions into the rows of ``out`` ``(4, n)`` and ``converged``
+    ``(n,)`` (the compiled engine's loop)."""
     for i in range(A.size):
-        out[i, 0], out[i, 1], out[i, 2], out[i, 3], converged[i] = limit_centre_points(
+        out[0, i], out[1, i], out[2, i], out[3, i], converged[i] = limit_centre_points(
             A[i], tau0[i], sigma[i], alpha[i], beta[i], c1[i], c2[i], Z[i], L1[i], D[i], phi0[i], x0[i], y0[i])

@@ -27,38 +27,50 @@ __all__ = ["BLOCK", "limit_centres"]
 BLOCK = 4096  # solutions per NumPy call: the series' dozen complex temporaries stay in the L2 cache
 
 
-def limit_centres(sol: SolutionArrays, engine: str = "numpy") -> np.ndarray:
+def limit_centres(sol: SolutionArrays, engine: str = "numpy", out: np.ndarray | None = None) -> np.ndarray:
     """Positions of C as ``T -> -inf`` and ``T -> +inf`` for transition solutions with ``Z != 0``:
-    ``(n, 4)`` columns ``past_x, past_y, future_x, future_y``; ``engine`` is ``"numpy"`` or ``"numba"``."""
+    ``(n, 4)`` columns ``past_x, past_y, future_x, future_y``; ``engine`` is ``"numpy"`` or ``"numba"``.
+
+    ``out``, a ``(4, n)`` float64 array, receives the four columns as its rows (each field contiguous); the
+    returned array is then its transpose."""
     n = len(sol)
-    out = np.full((n, 4), np.nan)
-    done = np.zeros(n, dtype=np.bool_)
+    rows = np.empty((4, n)) if out is None else out
     eligible = np.abs(sol.alpha) + np.abs(sol.c1) <= klc.SERIES_LIMIT
-    series = np.flatnonzero(eligible)
-    if series.size:
-        part, converged = _series(sol if series.size == n else sol.take(series), engine)
-        out[series], done[series] = part, converged & np.isfinite(part).all(axis=1)
-    rest = np.flatnonzero(~done)
-    if rest.size:
-        out[rest] = trajectory.limit_centres(sol.take(rest), engine)
-    return out
-
-
-def _series(sol: SolutionArrays, engine: str):
-    """:func:`~hydrosleigh.kernels.limit_centres.limit_centre_points` of every solution: ``(n, 4)`` and the
-    per-solution convergence of the series."""
-    n = len(sol)
-    out = np.empty((n, 4))
-    converged = np.empty(n, dtype=np.bool_)
-    if engine == "numba":
-        compiled(klc.limit_centre_rows)(*sol.arrays(), out, converged)
-    elif n == 1:  # plain floats: cheaper than NumPy calls on one-element arrays
-        *point, converged[0] = klc.limit_centre_points(*(float(a[0]) for a in sol.arrays()))
-        out[0] = point
+    if eligible.all():
+        done = _series(sol, engine, rows)
     else:
+        done = np.zeros(n, dtype=np.bool_)
+        series = np.flatnonzero(eligible)
+        if series.size:
+            part = np.empty((4, series.size))
+            done[series] = _series(sol.take(series), engine, part)
+            rows[:, series] = part
+    rest = np.flatnonzero(~done)
+    if rest.size:  # every row the series did not give is written here: no NaN fill before
+        rows[:, rest] = trajectory.limit_centres(sol.take(rest), engine).T
+    return rows.T
+
+
+def _series(sol: SolutionArrays, engine: str, out: np.ndarray) -> np.ndarray:
+    """:func:`~hydrosleigh.kernels.limit_centres.limit_centre_points` of every solution into the rows of
+    ``out`` ``(4, n)``; returns where the series converged to finite centres."""
+    n = len(sol)
+    done = np.empty(n, dtype=np.bool_)
+    if engine == "numba":
+        compiled(klc.limit_centre_rows)(*sol.arrays(), out, done)
+        done &= np.isfinite(out).all(axis=0)
+    elif n == 1:  # plain floats: cheaper than NumPy calls on one-element arrays
+        *point, converged = klc.limit_centre_points(*(float(a[0]) for a in sol.arrays()))
+        out[:, 0] = point
+        done[0] = converged and all(np.isfinite(point))
+    else:
+        arrays = sol.arrays()
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             for start in range(0, n, BLOCK):
                 rows = slice(start, min(start + BLOCK, n))
-                *point, converged[rows] = klc.limit_centre_points(*(a[rows] for a in sol.arrays()))
-                out[rows] = np.stack(point, axis=1)
-    return out, converged
+                *point, converged = klc.limit_centre_points(*(a[rows] for a in arrays))
+                for k, value in enumerate(point):  # while in cache: the rows and their finiteness
+                    out[k, rows] = value
+                    converged &= np.isfinite(value)
+                done[rows] = converged
+    return done
