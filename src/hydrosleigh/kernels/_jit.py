@@ -14,7 +14,8 @@ file never leaves a stale compiled caller behind.
 
 :func:`where` is the one branch primitive of the kernels: ``numpy.where`` on arrays and a plain
 conditional on scalars, both in Python and under numba (where ``numpy.where`` of scalars would allocate);
-:func:`every` (``numpy.all``) lets a loop stop early on arrays and on scalars alike.
+:func:`every` (``numpy.all``) lets a loop stop early on arrays and on scalars alike, :func:`every_but` once
+all but a few elements hold.
 """
 
 from __future__ import annotations
@@ -25,7 +26,7 @@ import types
 
 import numpy as np
 
-__all__ = ["jit", "compiled", "every", "numba_available", "where"]
+__all__ = ["jit", "compiled", "every", "every_but", "numba_available", "where"]
 
 _NJIT_OPTIONS = {"cache": True, "nogil": True, "fastmath": False, "error_model": "numpy", "inline": "always"}
 
@@ -59,6 +60,14 @@ def where(condition, if_true, if_false):
 def every(condition) -> bool:
     """Whether ``condition`` holds everywhere (``numpy.all``; the value itself on scalars, also under numba)."""
     return bool(np.all(condition))
+
+
+def every_but(condition, spare) -> bool:
+    """Whether ``condition`` fails at ``spare`` elements at most (:func:`every` for ``spare = 0``); a scalar
+    counts as one element."""
+    if isinstance(condition, bool | np.bool_) or np.ndim(condition) == 0:
+        return bool(condition) or spare >= 1
+    return condition.size - np.count_nonzero(condition) <= spare
 
 
 def _none(condition) -> bool:
@@ -137,6 +146,12 @@ def _register_where() -> None:
         if isinstance(condition, nb_types.Boolean):
             return lambda condition: condition
         return lambda condition: condition.all()
+
+    @overload(every_but)
+    def _every_but(condition, spare):
+        if isinstance(condition, nb_types.Boolean):
+            return lambda condition, spare: condition or spare >= 1
+        return lambda condition, spare: condition.size - np.count_nonzero(condition) <= spare
 
 
 @functools.cache

@@ -47,7 +47,7 @@ import math
 
 import numpy as np
 
-from ._jit import every, jit
+from ._jit import every_but, jit
 
 __all__ = ["Z_HALF", "MAX_TERMS", "TAIL_STARTS", "TAIL_TERMS", "TAIL_RTOL", "TAIL_GROWTH", "TERM_TOLERANCE",
            "LARGEST_TERM", "z_of", "recurrence_factors", "next_coefficient", "tail_coefficients", "tail_reach",
@@ -188,11 +188,15 @@ def tail_drift(gamma, terms, u, side, cos_phi, sin_phi):
 
 
 @jit
-def limit_sums(c, alpha, z_signed):
+def limit_sums(c, alpha, z_signed, spare=0):
     """The sums of the whole-half-line series: ``(odd, at_z, converged)`` with ``odd`` the odd terms of ``G``
     at ``Z_HALF`` (``G(Z) - G(-Z) = 2 odd``) and ``at_z = G(z_signed)`` (``|z_signed| <= Z_HALF``). Broadcasts
     (arrays of solutions, or floats). ``converged`` is false where the terms at ``Z_HALF`` were still above
-    ``TERM_TOLERANCE`` after :data:`MAX_TERMS` terms, or where one exceeded :data:`LARGEST_TERM`."""
+    ``TERM_TOLERANCE`` after :data:`MAX_TERMS` terms, or where one exceeded :data:`LARGEST_TERM`.
+
+    On arrays the terms run until every solution converged; with ``spare > 0``, already once all but ``spare``
+    of them did: the others are then reported as not converged, for the caller to run again on their own
+    (a few late solutions would otherwise hold the whole array for one or more rounds of terms)."""
     zero = 0.0j * (c + alpha + z_signed)
     g1, g2, g3, g4 = zero, zero, zero, zero
     odd, at_z = zero * 1.0, zero * 1.0  # own arrays (the sums are updated in place), the same bits
@@ -216,7 +220,7 @@ def limit_sums(c, alpha, z_signed):
                 converged = size <= TERM_TOLERANCE
             else:
                 converged &= size <= TERM_TOLERANCE
-                if every(converged):
+                if every_but(converged, spare):
                     break
         power = power * Z_HALF
         power_z *= z_complex

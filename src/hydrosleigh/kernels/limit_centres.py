@@ -34,11 +34,11 @@ SERIES_LIMIT = 8.0  # |alpha| + |c| up to which the terms stay within ~1e5 of th
 
 
 @jit
-def limit_drifts(tau0, sigma_c1, alpha, phi0):
+def limit_drifts(tau0, sigma_c1, alpha, phi0, spare=0):
     """The drifts ``I(tau0, -inf)`` and ``I(tau0, +inf)`` of C in units of ``scale`` (complex, module
-    docstring) and whether the series converged."""
+    docstring) and whether the series converged (``spare``: :func:`~.drift_series.limit_sums`)."""
     sign = where(tau0 < 0.0, -1.0, 1.0)
-    odd, at_z, converged = limit_sums(sigma_c1, alpha, sign * z_of(np.exp(-np.abs(tau0))))
+    odd, at_z, converged = limit_sums(sigma_c1, alpha, sign * z_of(np.exp(-np.abs(tau0))), spare)
     # the heading at T = 0 from the scalar 0.0: the same values as from an array of zeros (gd(+-0) = +-0 adds
     # nothing), without a pass over the data for each of its dozen operations
     phi_zero = heading(0.0, sigma_c1, alpha, heading_offset(tau0, sigma_c1, alpha, phi0))[0]
@@ -52,12 +52,13 @@ def limit_drifts(tau0, sigma_c1, alpha, phi0):
 
 
 @jit
-def limit_centre_points(A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0):
+def limit_centre_points(A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0, spare=0):
     """``past_x, past_y, future_x, future_y`` of C (the fields of
-    :class:`hydrosleigh.sleigh.records.SolutionArrays`, transition and ``Z != 0``) and ``converged``."""
+    :class:`hydrosleigh.sleigh.records.SolutionArrays`, transition and ``Z != 0``) and ``converged``
+    (``spare``: :func:`~.drift_series.limit_sums`)."""
     offset, scale = point_c(sigma, Z, L1, D)
     cx0, cy0 = body_point(x0, y0, phi0, offset)
-    past, future, converged = limit_drifts(tau0, sigma * c1, alpha, phi0)
+    past, future, converged = limit_drifts(tau0, sigma * c1, alpha, phi0, spare)
     return (cx0 + scale * past.real, cy0 + scale * past.imag, cx0 + scale * future.real,
             cy0 + scale * future.imag, converged)
 

@@ -22,9 +22,12 @@ from ..kernels._jit import compiled
 from . import trajectory
 from .records import SolutionArrays
 
-__all__ = ["BLOCK", "limit_centres"]
+__all__ = ["BLOCK", "SPARE", "limit_centres"]
 
 BLOCK = 4096  # solutions per NumPy call: the series' dozen complex temporaries stay in the L2 cache
+# a block stops once all but this many of its solutions converged; those run again together to convergence:
+# 1/32 of a block costs at most about one round of terms (4) per solution, and saves a round or more
+SPARE = BLOCK // 32
 
 
 def limit_centres(sol: SolutionArrays, engine: str = "numpy", out: np.ndarray | None = None) -> np.ndarray:
@@ -64,13 +67,19 @@ def _series(sol: SolutionArrays, engine: str, out: np.ndarray) -> np.ndarray:
         out[:, 0] = point
         done[0] = converged and all(np.isfinite(point))
     else:
-        arrays = sol.arrays()
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             for start in range(0, n, BLOCK):
-                rows = slice(start, min(start + BLOCK, n))
-                *point, converged = klc.limit_centre_points(*(a[rows] for a in arrays))
-                for k, value in enumerate(point):  # while in cache: the rows and their finiteness
-                    out[k, rows] = value
-                    converged &= np.isfinite(value)
-                done[rows] = converged
+                _block(sol, slice(start, min(start + BLOCK, n)), SPARE, out, done)
+            late = np.flatnonzero(~done)  # the late solutions, and those the series cannot take
+            for start in range(0, late.size, BLOCK):
+                _block(sol, late[start:start + BLOCK], 0, out, done)
     return done
+
+
+def _block(sol: SolutionArrays, rows, spare: int, out: np.ndarray, done: np.ndarray) -> None:
+    """The series of the solutions ``rows`` (a slice or indices) into ``out[:, rows]`` and ``done[rows]``."""
+    *point, converged = klc.limit_centre_points(*(a[rows] for a in sol.arrays()), spare)
+    for k, value in enumerate(point):  # while in cache: the rows and their finiteness
+        out[k, rows] = value
+        converged &= np.isfinite(value)
+    done[rows] = converged
