@@ -7,6 +7,7 @@ and the solve_ivp DOP853 baseline of the exact-trajectory rows measured in the s
 
 from __future__ import annotations
 
+import inspect
 import json
 import sys
 
@@ -39,6 +40,10 @@ def main(which: list[str]) -> dict:
                 lambda e=engine: exact_state(explicit_solution(inertia, OMEGA0, V10), t, engine=e), 300)
         out["PlanarSleigh.trajectory (default engine), 1001 samples"] = median_time(
             lambda: sleigh.trajectory(OMEGA0, V10, t), 300)
+        # like for like: round 1's trajectory took no engine and ran numba whenever it was installed
+        numba = {"engine": "numba"} if "engine" in inspect.signature(sleigh.trajectory).parameters else {}
+        out["PlanarSleigh.trajectory with numba (round 1: its default), 1001 samples"] = median_time(
+            lambda: sleigh.trajectory(OMEGA0, V10, t, **numba), 300)
     if "batch" in which:
         n = 3000
         tensors, rng = random_designs(n, seed=1), np.random.default_rng(2)

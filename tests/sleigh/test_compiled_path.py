@@ -27,8 +27,9 @@ pytest.importorskip("numba", reason="numba (the [fast] extra) is not installed")
 
 BASE = dict(J=5.0, L1=1.5, L2=0.9, M=6.1, N=14.2, Z=4.4)
 TENSORS = [BASE, {**BASE, "Z": 1e-160}, {**BASE, "L1": 0.0}, {**BASE, "Z": 0.0},
-           dict(J=1.0, L1=2.0, L2=-0.2, M=6.1, N=14.2, Z=0.3), dict(J=2.0, L1=40.0, L2=0.3, M=3.0, N=1000.0, Z=0.01)]
-IDS = ["generic", "Z=1e-160", "L1=0", "Z=0", "other", "near-classical"]
+           dict(J=1.0, L1=2.0, L2=-0.2, M=6.1, N=14.2, Z=0.3), dict(J=2.0, L1=40.0, L2=0.3, M=3.0, N=1000.0, Z=0.01),
+           {name: 1e30 * value for name, value in BASE.items()}]  # normalised by a power of two
+IDS = ["generic", "Z=1e-160", "L1=0", "Z=0", "other", "near-classical", "scale 1e30"]
 INITIAL = [(0.3, -1.0), (-1.0, 3.0), (1e-3, 2.0)]
 
 
@@ -171,3 +172,21 @@ def test_grid_check_property(values, sort):
 
     t = np.array(sorted(values) if sort and not any(np.isnan(values)) else values, dtype=np.float64)
     assert bool(compiled(ksm.ordinary_grid)(t, MAX_MAGNITUDE, _TINY_FLOAT)) == _accepted(t)
+
+
+def test_one_call_kernel_in_python_equals_compiled():
+    """The kernel run as Python (the same source, uncompiled) and compiled: 1e-13 relative per row."""
+    from hydrosleigh.kernels._jit import compiled
+    from hydrosleigh.sleigh import quadrature as q
+
+    sleigh = PlanarSleigh(PlanarInertia(**BASE))
+    constants = compiled_path.kernel_constants(sleigh.inertia)
+    t = np.linspace(-6.0, 9.0, 31)
+    blocks = []
+    for kernel in (ksm.explicit_grid_fields, compiled(ksm.explicit_grid_fields)):
+        block = np.empty((13, t.size))
+        assert kernel(*constants, 0.3, -1.0, 0.2, 1.0, -2.0, t, MAX_MAGNITUDE, _TINY_FLOAT, q.NODES, q.WEIGHTS,
+                      q.ANTIDERIVATIVE_T, block)
+        blocks.append(block)
+    scale = np.max(np.abs(blocks[1]), axis=1, keepdims=True)
+    assert np.all(np.abs(blocks[0] - blocks[1]) <= 1e-13 * scale)
