@@ -227,7 +227,7 @@ def explicit_grid_fields(J, L1, L2, M, Z, D, E, alpha, beta, c1, c2, energy_scal
     return True
 
 
-@jit
+@jit(inline="never")  # compiled once and called by both loops (inlined, it was compiled twice: 20 s)
 def solution_states(i, A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0, t, nodes, weights,
                     antiderivative_t, omega, v1, phi, x, y, physical, reaction, gamma):
     """Row ``i`` of the outputs of :func:`grid_states` for the solution of the constants given (floats);
