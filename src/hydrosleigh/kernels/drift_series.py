@@ -86,20 +86,21 @@ def next_coefficient(k, factors, g1, g2, g3, g4):
     ia, four_ic, six_ia, alpha2 = factors
     # the sum (source - 4ic (g1 - g3) + 6i alpha g2 - (i alpha + k - 4) g4) / (i alpha - k), in that order, with
     # in-place steps on arrays: a third fewer passes over the data than the plain expression, the same bits
-    drift = g1 - g3
-    drift *= four_ic
+    work = g1 - g3
+    work *= four_ic
     if k == 1 or k == 3:
-        total = (-4.0 if k == 1 else 4.0) - drift
+        total = (-4.0 if k == 1 else 4.0) - work
         total += six_ia * g2
     else:  # (0 - x) + y is y - x exactly: the zero source costs no pass
         total = six_ia * g2
-        total -= drift
-    back = ia + (k - 4.0)
-    back *= g4
-    total -= back
-    inverse = -k - ia  # 1 / (i alpha - k) without a complex division
-    inverse *= 1.0 / (k * k + alpha2)
-    total *= inverse
+        total -= work
+    # one name for the temporaries: each is released as the next is made, whose memory it then is (in cache)
+    work = ia + (k - 4.0)
+    work *= g4
+    total -= work
+    work = -k - ia  # 1 / (i alpha - k) without a complex division
+    work *= 1.0 / (k * k + alpha2)
+    total *= work
     return total
 
 
