@@ -205,6 +205,7 @@ def limit_sums(c, alpha, z_signed, spare=0):
     power, power_z = Z_HALF, z_complex * 1.0  # Z_HALF^k is the same for every solution: a float
     converged = zero.real > 0.0
     largest = 0.0 * zero.real
+    previous = largest  # the size of the term before, at the checks
     factors = recurrence_factors(c, alpha)
     for k in range(1, MAX_TERMS + 1):
         g = next_coefficient(k, factors, g1, g2, g3, g4)
@@ -213,16 +214,17 @@ def limit_sums(c, alpha, z_signed, spare=0):
             odd += g * power
         at_z += g * power_z
         phase = k % CHECK_EVERY
-        if phase >= CHECK_EVERY - 2:  # two consecutive terms (for c = 0 the even ones vanish)
+        if phase == CHECK_EVERY - 2:  # two consecutive terms (for c = 0 the even ones vanish) ...
+            previous = np.abs(g)
+            previous *= power
+        elif phase == CHECK_EVERY - 1:  # ... both small when the larger is: one comparison, one maximum
             size = np.abs(g)
             size *= power
+            size = np.maximum(size, previous)
             largest = np.maximum(largest, size)
-            if phase == CHECK_EVERY - 2:
-                converged = size <= TERM_TOLERANCE
-            else:
-                converged &= size <= TERM_TOLERANCE
-                if every_but(converged, spare):
-                    break
+            converged = size <= TERM_TOLERANCE
+            if every_but(converged, spare):
+                break
         power = power * Z_HALF
         power_z *= z_complex
     return odd, at_z, converged & (largest <= LARGEST_TERM)
