@@ -20,7 +20,7 @@ from .errors import HydrosleighError, InertiaError
 
 __all__ = ["MAX_MAGNITUDE", "TOO_LARGE", "ROTATION_TOLERANCE", "finite_float", "real_array", "finite_array",
            "finite_vector", "time_grid", "symmetric_positive_definite", "rotation_matrix", "check_options",
-           "checked_options", "as_sequence", "SUBNORMAL", "subnormal"]
+           "checked_options", "as_sequence", "SUBNORMAL", "SMALLEST_NORMAL", "subnormal"]
 
 # Inputs beyond this magnitude are refused: products of a few of them (E = J Z^2, the energy times E, ...)
 # would overflow float64, and no physical sleigh needs them in any consistent units.
@@ -30,7 +30,8 @@ TOO_LARGE = f"must be at most {MAX_MAGNITUDE:.0e} in magnitude (larger values ov
 # digits pass); the integrators then replace it by the nearest rotation.
 ROTATION_TOLERANCE = 1e-6
 _TINY = np.finfo(np.float64).tiny
-_TINY_FLOAT = float(_TINY)  # compared with Python floats: no NumPy scalar in the way
+#: the smallest normal float64 as a Python float (compared with floats: no NumPy scalar in the way)
+SMALLEST_NORMAL = float(_TINY)
 #: the message for a subnormal initial velocity: the explicit solution divides by an amplitude of its size
 SUBNORMAL = f"must be 0 or at least {_TINY:.3g} in magnitude (a subnormal number has lost its digits)"
 
@@ -51,7 +52,7 @@ def finite_float(value, name: str, *, positive: bool = False, nonnegative: bool 
         raise HydrosleighError(f"{name} must be positive, got {result}")
     if nonnegative and result < 0.0:
         raise HydrosleighError(f"{name} must be non-negative, got {result}")
-    if normal and result != 0.0 and abs(result) < _TINY_FLOAT:
+    if normal and result != 0.0 and abs(result) < SMALLEST_NORMAL:
         raise HydrosleighError(f"{name} {SUBNORMAL}, got {result:g}")
     return result
 

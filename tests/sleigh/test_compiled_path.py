@@ -16,7 +16,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from hydrosleigh import PlanarInertia, PlanarSleigh
-from hydrosleigh._validate import _TINY_FLOAT, MAX_MAGNITUDE, time_grid
+from hydrosleigh._validate import MAX_MAGNITUDE, SMALLEST_NORMAL, time_grid
 from hydrosleigh.errors import HydrosleighError
 from hydrosleigh.kernels import samples as ksm
 from hydrosleigh.sleigh import compiled_path, trajectory
@@ -156,8 +156,8 @@ def test_grid_check_accepts_what_time_grid_accepts(t):
     from hydrosleigh.kernels._jit import compiled
 
     with np.errstate(invalid="ignore"):
-        plain = ksm.ordinary_grid(t, MAX_MAGNITUDE, _TINY_FLOAT)
-    assert plain == compiled(ksm.ordinary_grid)(t, MAX_MAGNITUDE, _TINY_FLOAT) == _accepted(t)
+        plain = ksm.ordinary_grid(t, MAX_MAGNITUDE, SMALLEST_NORMAL)
+    assert plain == compiled(ksm.ordinary_grid)(t, MAX_MAGNITUDE, SMALLEST_NORMAL) == _accepted(t)
 
 
 VALUES = st.one_of(st.floats(allow_nan=True, allow_infinity=True, width=64),
@@ -171,7 +171,7 @@ def test_grid_check_property(values, sort):
     from hydrosleigh.kernels._jit import compiled
 
     t = np.array(sorted(values) if sort and not any(np.isnan(values)) else values, dtype=np.float64)
-    assert bool(compiled(ksm.ordinary_grid)(t, MAX_MAGNITUDE, _TINY_FLOAT)) == _accepted(t)
+    assert bool(compiled(ksm.ordinary_grid)(t, MAX_MAGNITUDE, SMALLEST_NORMAL)) == _accepted(t)
 
 
 def test_one_call_kernel_in_python_equals_compiled():
@@ -185,7 +185,7 @@ def test_one_call_kernel_in_python_equals_compiled():
     blocks = []
     for kernel in (ksm.explicit_grid_fields, compiled(ksm.explicit_grid_fields)):
         block = np.empty((13, t.size))
-        assert kernel(*constants, 0.3, -1.0, 0.2, 1.0, -2.0, t, MAX_MAGNITUDE, _TINY_FLOAT, q.NODES, q.WEIGHTS,
+        assert kernel(*constants, 0.3, -1.0, 0.2, 1.0, -2.0, t, MAX_MAGNITUDE, SMALLEST_NORMAL, q.NODES, q.WEIGHTS,
                       q.ANTIDERIVATIVE_T, block)
         blocks.append(block)
     scale = np.max(np.abs(blocks[1]), axis=1, keepdims=True)

@@ -26,7 +26,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._types import PlanarTrajectory
-from .._validate import _TINY_FLOAT, MAX_MAGNITUDE
+from .._validate import MAX_MAGNITUDE, SMALLEST_NORMAL
 from ..kernels import samples as ksm
 from ..kernels._jit import compiled
 from . import quadrature as q
@@ -59,11 +59,11 @@ def trajectory(constants: tuple, omega0, v10, t, phi0, x0, y0, engine) -> Planar
             and runs_compiled(engine, t.size, "trajectory")):
         return None
     values = tuple(map(_plain_float, (omega0, v10, phi0, x0, y0)))
-    if None in values or 0.0 < abs(values[0]) < _TINY_FLOAT or 0.0 < abs(values[1]) < _TINY_FLOAT:
+    if None in values or 0.0 < abs(values[0]) < SMALLEST_NORMAL or 0.0 < abs(values[1]) < SMALLEST_NORMAL:
         return None
     # column-major: each field a contiguous column, as exact_fields lays them out
     block = np.empty((t.size, 13), order="F")
-    if not compiled(ksm.explicit_grid_fields)(*constants, *values, t, MAX_MAGNITUDE, _TINY_FLOAT, q.NODES,
+    if not compiled(ksm.explicit_grid_fields)(*constants, *values, t, MAX_MAGNITUDE, SMALLEST_NORMAL, q.NODES,
                                               q.WEIGHTS, q.ANTIDERIVATIVE_T, block.T):
         return None
     return PlanarTrajectory._of_fields(t=block[:, 10], xi=block[:, :3], mu=block[:, 5:8],
