@@ -35,7 +35,7 @@ from .sleigh import PlanarInertia, PlanarSleigh
 from .sleigh import validation as v
 from .sleigh.asymptotics import ASYMPTOTIC_NAMES, check_scale
 from .sleigh.centres import limit_centres
-from .sleigh.engine import evaluate, select_engine
+from .sleigh.engine import evaluate, evaluate_blocks, select_engine
 from .sleigh.planar_inertia import check_line_energy
 from .sleigh.records import Regime, SolutionArrays
 from .sleigh.trajectory import transition_states
@@ -142,8 +142,8 @@ def _cases(tensors: v.NormalisedTensors, omega0, v10, phi0, x0, y0, constants=No
     if constants is None:
         constants = evaluate(ks.solution_constants, "numpy", t.J, t.L1, t.L2, t.M, t.Z)
         check_line_energy(constants[1], "inertias")
-    solution = evaluate(ks.explicit_constants, "numpy", t.J, t.L1, t.L2, t.M, t.Z, constants[0], constants[1],
-                        omega0, v10, 1.0 if t.unit else t.scale)
+    solution = evaluate_blocks(ks.explicit_constants, v.BLOCK, t.J, t.L1, t.L2, t.M, t.Z, constants[0],
+                               constants[1], omega0, v10, 1.0 if t.unit else t.scale)
     cases = _Cases(t, constants, solution, omega0, v10, phi0, x0, y0)
     bad = ~np.isfinite(cases.energy) | ~np.isfinite(solution[1])
     if np.any(bad):

@@ -111,3 +111,21 @@ def test_every_but_compiled():
     fast = _jit.compiled(count)
     for spare in range(3):
         assert fast(values, spare) == count(values, spare)
+
+
+def test_evaluate_blocks_gives_the_whole_arrays_values():
+    """explicit_constants (float and integer results, a scalar argument) in blocks of 7 over 50 cases, and a
+    single block, bit for bit as on the whole arrays."""
+    from hydrosleigh.kernels import sleigh as ks
+    from hydrosleigh.sleigh.engine import evaluate, evaluate_blocks
+
+    rng = np.random.default_rng(4)
+    J, L1, L2, M, Z = (rng.uniform(0.5, 2.0, 50) for _ in range(5))
+    D, E = ks.reduced_determinant(J, L2, M), ks.line_energy(J, L1, L2, M, Z)
+    args = (J, L1, L2, M, Z, D, E, rng.normal(size=50), rng.normal(size=50), 1.0)
+    want = evaluate(ks.explicit_constants, "numpy", *args)
+    for block in (7, 50, 64):
+        got = evaluate_blocks(ks.explicit_constants, block, *args)
+        for a, b in zip(got, want, strict=True):
+            assert a.dtype == np.asarray(b).dtype
+            np.testing.assert_array_equal(a, b)
