@@ -25,8 +25,9 @@ from .records import SolutionArrays
 __all__ = ["BLOCK", "SPARE", "limit_centres"]
 
 BLOCK = 4096  # solutions per NumPy call: the series' dozen complex temporaries stay in the L2 cache
-# a block stops once all but this many of its solutions converged; those run again together to convergence:
-# 1/32 of a block costs at most about one round of terms (4) per solution, and saves a round or more
+# a block stops once all but this many of its solutions converged; those run again together from the start:
+# for 1/32 of a block that costs about 2 terms per solution of the block (1/32 of ~60), less than the round of
+# 4 terms (or more) it saves every other solution
 SPARE = BLOCK // 32
 
 
