@@ -13,7 +13,8 @@ eq. (21)), and eq. (16) gives ``L1 omega' + Z v1' = (L1 omega + Z v1)(omega (L1 
 eq. (21)). Hence, with ``omega = A u_omega``, ``v1 = A u_v1`` (:func:`~hydrosleigh.kernels.sleigh.unit_velocities`),
 
 .. math:: p_2 = A\\sigma\\sqrt D\\,\\operatorname{sech}T, \\qquad
-          \\lambda = A^2\\big(u_\\omega(Mu_{v_1} - L_2u_\\omega) - \\sigma\\sqrt D\\,\\mathrm{sech}\\,T\\tanh T\\big),
+          \\lambda = A^2\\big(u_\\omega(Mu_{v_1} - L_2u_\\omega) - \\sigma\\sqrt D\\,\\mathrm{sech}\\,T\\tanh T\\big)
+          = \\omega p_1 - A p_2 \\tanh T,
 
 free of the cancellation of ``L1 omega + Z v1`` near the line of equilibria. On uniform motions
 (``omega, v1`` constant, on the line or with ``L1 = Z = 0``) the same formulas hold with ``A = 1``,
@@ -31,17 +32,26 @@ from __future__ import annotations
 
 from ._jit import jit
 
-__all__ = ["blade_momenta", "blade_reaction"]
+__all__ = ["blade_fields", "blade_momenta", "blade_reaction"]
+
+
+@jit
+def blade_fields(J, L2, M, A, sigma, root_D, omega, v1, sech, tanh):
+    """``(k, p1, p2, lambda)`` at the velocities ``(omega, v1) = A (u_omega, u_v1)`` of the explicit solution
+    at ``T`` (``sech T``, ``tanh T``): ``I (omega, v1, 0)`` with ``p2`` in closed form, and the multiplier of
+    the blade constraint ``v2 = 0`` as ``omega p1 - A p2 tanh T`` (eq. (14) of [1]_, module docstring). The one
+    source of both; on arrays it takes eleven passes over the data (the two forms below took seventeen)."""
+    k, p1, p2 = J * omega - L2 * v1, M * v1 - L2 * omega, A * sigma * root_D * sech
+    return k, p1, p2, omega * p1 - A * (p2 * tanh)
 
 
 @jit
 def blade_momenta(J, L2, M, A, sigma, root_D, u_omega, u_v1, sech):
-    """``(k, p1, p2)`` at ``(omega, v1) = A (u_omega, u_v1)``: ``I (omega, v1, 0)``, with ``p2`` in closed form."""
-    omega, v1 = A * u_omega, A * u_v1
-    return J * omega - L2 * v1, M * v1 - L2 * omega, A * sigma * root_D * sech
+    """``(k, p1, p2)`` at ``(omega, v1) = A (u_omega, u_v1)`` (:func:`blade_fields`)."""
+    return blade_fields(J, L2, M, A, sigma, root_D, A * u_omega, A * u_v1, sech, 0.0)[:3]
 
 
 @jit
 def blade_reaction(L2, M, A, sigma, root_D, u_omega, u_v1, tanh, sech):
-    """The multiplier ``lambda`` of the blade constraint ``v2 = 0`` (eq. (14) of [1]_, closed form above)."""
-    return A * A * (u_omega * (M * u_v1 - L2 * u_omega) - sigma * root_D * (sech * tanh))
+    """The multiplier ``lambda`` at ``(omega, v1) = A (u_omega, u_v1)`` (:func:`blade_fields`)."""
+    return blade_fields(0.0, L2, M, A, sigma, root_D, A * u_omega, A * u_v1, sech, tanh)[3]

@@ -27,7 +27,7 @@ import numpy as np
 from ._jit import jit
 from .drift_series import TAIL_TERMS, tail_coefficients, tail_drift, tail_reach, terms_at
 from .positions import T_CUT, _gauss, _running_on_grid, clamp, grid_layout, panel_width
-from .reaction import blade_momenta, blade_reaction
+from .reaction import blade_fields
 from .sleigh import (
     TRANSITION,
     body_point,
@@ -88,16 +88,16 @@ def _sample_fields(i, A, tau0, sigma, alpha, beta, sigma_c1, sigma_c2, offset_ph
         phi[i, k], sech = heading_from(T, a, e, e2, sigma_c1, alpha, offset_phi)
         tanh = tanh_from(T, a, e2)
         u_omega, u_v1 = unit_velocities(alpha, beta, sigma_c1, sigma_c2, tanh, sech)
-        omega[i, k], v1[i, k] = A * u_omega, A * u_v1
+        omega_k, v1_k = A * u_omega, A * u_v1
+        omega[i, k], v1[i, k] = omega_k, v1_k
         if a <= window:
             first, last = min(first, k), k
         else:
             x[i, k] = e  # kept for the drift past the window (x is written there last)
         if with_reaction:
             J, L2, M, root_D = physical[i, 0], physical[i, 1], physical[i, 2], physical[i, 3]
-            reaction[i, 0, k], reaction[i, 1, k], reaction[i, 2, k] = blade_momenta(J, L2, M, A, sigma, root_D,
-                                                                                  u_omega, u_v1, sech)
-            reaction[i, 3, k] = blade_reaction(L2, M, A, sigma, root_D, u_omega, u_v1, tanh, sech)
+            reaction[i, 0, k], reaction[i, 1, k], reaction[i, 2, k], reaction[i, 3, k] = blade_fields(
+                J, L2, M, A, sigma, root_D, omega_k, v1_k, sech, tanh)
     return first, last
 
 

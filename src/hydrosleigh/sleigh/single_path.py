@@ -85,9 +85,9 @@ def single_states(constants, t: np.ndarray, physical, out=None, reaction_out=Non
         np.multiply(A, u_v1, out=v1[rows])
         if physical is not None:
             J, L2, M, root_D = physical
-            k, p1, p2 = kr.blade_momenta(J, L2, M, A, sigma, root_D, u_omega, u_v1, sech)
-            reaction_out[0][rows], reaction_out[1][rows], reaction_out[2][rows] = k, p1, p2
-            reaction_out[3][rows] = kr.blade_reaction(L2, M, A, sigma, root_D, u_omega, u_v1, tanh, sech)
+            fields = kr.blade_fields(J, L2, M, A, sigma, root_D, omega[rows], v1[rows], sech, tanh)
+            for target, values in zip(reaction_out, fields, strict=True):
+                target[rows] = values
     drift = _drift(t, T, (A, tau0, alpha, beta, sigma_c1, sigma_c2, offset_phi))
     offset, scale = ks.point_c(sigma, Z, L1, D)
     cx0, cy0 = ks.body_point(x0, y0, phi0, offset)

@@ -261,8 +261,7 @@ def exact_fields(sol, t, x0: float = 0.0, y0: float = 0.0, engine: str = "auto")
     if sol.regime != Regime.TRANSITION:
         phi, position[:, 0], position[:, 1] = ks.uniform_motion(sol.omega0, sol.v10, t, sol.phi0, x0, y0)
         xi[:, 0], xi[:, 1] = sol.omega0, sol.v10
-        momenta[:, :3] = kr.blade_momenta(*physical[:3], 1.0, 0.0, physical[3], sol.omega0, sol.v10, 0.0)
-        momenta[:, 3] = kr.blade_reaction(*physical[1:3], 1.0, 0.0, physical[3], sol.omega0, sol.v10, 0.0, 0.0)
+        momenta[:] = kr.blade_fields(*physical[:3], 1.0, 0.0, physical[3], sol.omega0, sol.v10, 0.0, 0.0)
         return xi, momenta[:, :3], momenta[:, 3:], phi, position
     constants = sol.constants(x0, y0)
     classical = near_classical(sol.beta, sol.c2, constants[7], constants[8])
@@ -322,8 +321,7 @@ def _numpy_reaction(sol: SolutionArrays, t: np.ndarray, physical):
     T = A * t + tau0
     tanh, sech = np.tanh(T), special.sech(T)
     u_omega, u_v1 = ks.unit_velocities(alpha, beta, sigma * c1, sigma * c2, tanh, sech)
-    k, p1, p2 = kr.blade_momenta(J, L2, M, A, sigma, root_D, u_omega, u_v1, sech)
-    return k, p1, p2, kr.blade_reaction(L2, M, A, sigma, root_D, u_omega, u_v1, tanh, sech)
+    return kr.blade_fields(J, L2, M, A, sigma, root_D, A * u_omega, A * u_v1, sech, tanh)
 
 
 def exact_configuration(sol, t, x0: float = 0.0, y0: float = 0.0):
