@@ -1,16 +1,22 @@
-"""The compiled engine's one-pass loop over the samples of transition-regime trajectories on equally spaced
+"""The compiled engine's one-pass loops over the samples of transition-regime trajectories on equally spaced
 grids (the closed forms of :mod:`hydrosleigh.kernels.sleigh` and the quadrature of
-:mod:`hydrosleigh.kernels.positions`, fused per solution).
+:mod:`hydrosleigh.kernels.positions`, fused per solution): :func:`grid_states` for many solutions,
+:func:`explicit_grid_fields` for one from its initial data (grid check and explicit solution included), both
+through :func:`solution_states`.
 
 Per solution, every sample gets ``omega, v1, phi`` (eqs. (20), (22) of [1]_) and, optionally, the momenta and
-the blade reaction (:mod:`hydrosleigh.kernels.reaction`). Positions: the samples with ``|T| <= T_CUT`` form
-one contiguous, equally spaced run, on which the panel-per-samples quadrature runs
-(the panel-per-samples loop of :mod:`~hydrosleigh.kernels.positions`); beyond ``T_CUT`` the point C is frozen (its drift
-``sech T`` is below ``1e-17``), so those samples cost the closed forms only: ``P = C(+-T_CUT) +
-(L1/Z)(sin phi, -cos phi)``, or for ``Z = 0`` the limit straight line ``P(+-T_CUT) + (|T| - T_CUT) beta
-(cos phi, sin phi)``. The integrals to ``+-T_CUT`` and to the anchor ``clamp(tau0)`` (where C is known from
-the initial data) are composite Gauss rules of panels no wider than
-:func:`~hydrosleigh.kernels.positions.panel_width`.
+the blade reaction (:func:`~hydrosleigh.kernels.reaction.blade_fields`). Positions:
+
+- the samples with ``|T| <= T0`` (the window of the series of :mod:`~hydrosleigh.kernels.drift_series`: 3 for
+  ordinary constants, ``T_CUT`` where the series does not converge) form one contiguous, equally spaced run,
+  integrated by the panel-per-samples loop of :mod:`~hydrosleigh.kernels.positions`;
+- between ``T0`` and ``T_CUT`` the drift of the point C comes from the series, a few terms per sample;
+- beyond ``T_CUT`` C is frozen (its drift ``sech T`` is below ``1e-17``), so those samples cost the closed
+  forms only: ``P = C(+-T_CUT) + (L1/Z)(sin phi, -cos phi)``, or for ``Z = 0`` the limit straight line
+  ``P(+-T_CUT) + (|T| - T_CUT) beta (cos phi, sin phi)``.
+
+The integrals to the window's edges and to the anchor ``clamp(tau0)`` (where C is known from the initial data)
+are composite Gauss rules of panels no wider than :func:`~hydrosleigh.kernels.positions.panel_width`.
 
 References
 ----------

@@ -189,7 +189,9 @@ class PlanarSleigh(SleighFields):
 
         ``method="exact"`` uses the explicit solution and quadrature (positions exact to ~1e-12 of the
         length scale), with the momenta and the multiplier in closed form (:mod:`hydrosleigh.kernels.reaction`);
-        ``engine`` selects its backend (:mod:`hydrosleigh.sleigh.engine`). ``method="numeric"`` integrates the
+        ``engine`` selects its backend (:mod:`hydrosleigh.sleigh.engine`); with ``engine="numba"`` a trajectory
+        on an equally spaced grid is one compiled call (:mod:`hydrosleigh.sleigh.compiled_path`), about 12 us at
+        11 samples and 65 us at 1001 on the machine of ``benchmarks/results.md``. ``method="numeric"`` integrates the
         EPS equations with the core engine (``options`` go to :func:`hydrosleigh.simulate.integrate`).
         """
         if method == "exact" and not options and self._compiled_constants is not None:  # numba: one call
