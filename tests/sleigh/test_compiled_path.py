@@ -190,3 +190,35 @@ def test_one_call_kernel_in_python_equals_compiled():
         blocks.append(block)
     scale = np.max(np.abs(blocks[1]), axis=1, keepdims=True)
     assert np.all(np.abs(blocks[0] - blocks[1]) <= 1e-13 * scale)
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(0, 2**32 - 1), st.floats(-5.0, 5.0, allow_subnormal=False),
+       st.floats(-5.0, 5.0, allow_subnormal=False), st.sampled_from([11, 201, 1001]),
+       st.sampled_from([3.0, 40.0, 1e3]))
+def test_one_call_agrees_with_the_numpy_engine(seed, omega0, v10, m, span):
+    """Random tensors and data: the compiled one call against the NumPy engine, every field, 1e-12 (of ``|xi|``,
+    ``|mu|`` and ``|mu||xi|`` for the velocities, momenta and multiplier; of the length scale, plus an ulp of
+    the heading's size, for the positions)."""
+    from hydro_testing import random_spd
+
+    sleigh = PlanarSleigh(random_spd(np.random.default_rng(seed), 3))
+    t = np.linspace(-span, span, m)
+    fast = sleigh.trajectory(omega0, v10, t, phi0=0.4, x0=-1.0, y0=2.0, engine="numba")
+    plain = sleigh.trajectory(omega0, v10, t, phi0=0.4, x0=-1.0, y0=2.0, engine="numpy")
+    np.testing.assert_array_equal(fast.t, plain.t)
+    np.testing.assert_allclose(fast.energy, plain.energy, rtol=1e-14, atol=0.0)
+    # largest components, not norms: a norm of velocities ~1e-259 underflows to 0
+    speed = np.max(np.abs(plain.xi), axis=1, keepdims=True)
+    momentum = np.max(np.abs(plain.mu), axis=1, keepdims=True)
+    # the multiplier against |mu||xi|, its natural size (it crosses zero), as in the EPS-engine test
+    for name, scale in (("xi", speed), ("mu", momentum), ("multipliers", momentum * speed)):
+        assert np.all(np.abs(getattr(fast, name) - getattr(plain, name)) <= 1e-12 * scale), name
+    np.testing.assert_allclose(fast.orientation, plain.orientation, rtol=1e-12, atol=1e-12)
+    length = length_scale(sleigh.inertia)
+    # the engines sum different panels (NumPy to T_CUT, numba to the series' window): their rounding grows with
+    # the count of panels, one per 3 / (|alpha| + |c1|) of T (random tensors reach |alpha| + |c1| ~ 200)
+    _D, _E, alpha, _beta, c1, _c2 = sleigh.inertia.normalised_constants
+    panels = max(1.0, (abs(alpha) + abs(c1)) / 8.0) if np.isfinite(alpha) else 1.0
+    tol = panels * 1e-12 * (length + np.abs(plain.position)) + 4e-16 * np.abs(plain.orientation)[:, None] * length
+    assert np.all(np.abs(fast.position - plain.position) <= tol)
