@@ -83,7 +83,7 @@ class Integrand:
         return np.stack(kp.c_integrand(s, *self.args[:3]))
 
 
-def _panel_coefficients(integrand, lo, half, panels: int, extra=None):
+def _panel_coefficients(integrand, lo, half, panels: int, extra=None, anchor=None, origin=None):
     """Antiderivative coefficients on equal panels ``[lo + 2 p h, lo + 2 (p + 1) h]`` of each solution.
 
     Returns ``(coefficients, starts, centres, extra_values)``: ``coefficients`` ``(2, n, P, K + 1)`` are the
@@ -93,7 +93,11 @@ def _panel_coefficients(integrand, lo, half, panels: int, extra=None):
     evaluated in the same call.
     """
     n, K = lo.shape[0], NODES.size
-    centres = lo[:, None] + half[:, None] * (2.0 * np.arange(panels) + 1.0)  # (n, P)
+    if origin is None:
+        centres = lo[:, None] + half[:, None] * (2.0 * np.arange(panels) + 1.0)  # (n, P)
+    else:  # edges counted from the left edge ``at`` of panel ``first`` (a sample): exact near it, not near lo
+        at, first = origin
+        centres = at[:, None] + half[:, None] * (2.0 * (np.arange(panels)[None, :] - first[:, None]) + 1.0)
     nodes = np.empty((n, panels + (extra is not None), K))
     np.add(centres[:, :, None], half[:, None, None] * NODES, out=nodes[:, :panels])
     if extra is not None:
@@ -106,7 +110,14 @@ def _panel_coefficients(integrand, lo, half, panels: int, extra=None):
     flat *= half[None, :, None, None]
     coefficients = flat[..., :K + 1]
     starts = np.zeros((2, n, panels + 1))
-    flat[..., K + 1].cumsum(axis=2, out=starts[:, :, 1:])
+    totals = flat[..., K + 1]
+    if anchor is None:
+        totals.cumsum(axis=2, out=starts[:, :, 1:])
+        return coefficients, starts, centres, extra_values
+    ahead = np.arange(panels)[None, :] >= anchor[:, None]
+    np.cumsum(np.where(ahead, totals, 0.0), axis=2, out=starts[:, :, 1:])
+    behind = np.where(ahead, 0.0, totals)[:, :, ::-1].cumsum(axis=2)[:, :, ::-1]
+    starts[:, :, :panels] -= behind
     return coefficients, starts, centres, extra_values
 
 
@@ -155,11 +166,15 @@ def grid_plan(A, tau0, t, widths):
     return int(group), int(split)
 
 
-def running_integral_grid(integrand, T0, step_T, tau, m: int, group: int, split: int):
+def running_integral_grid(integrand, T0, step_T, tau, m: int, group: int, split: int, T=None):
     """The running integral ``(2, n, m)`` from ``tau`` at the samples ``T0 + k step_T`` of a uniform grid.
 
     Panel edges fall on the samples (``group`` intervals per panel, or ``split`` panels per interval), so
-    all samples share the same local coordinates and the evaluation is one small matrix product.
+    all samples share the same local coordinates and the evaluation is one small matrix product. With the
+    samples' own values ``T`` ``(n, m)``, the edges are counted from the sample at the left edge of ``tau``'s
+    panel and the sums run outward from it: near the transition the panels then sit where the samples are to
+    the rounding of ``T`` there, not of ``T0`` (which is up to 1e-14 off at ``|T0| ~ 20``, and the drift of C
+    with it, times ``sqrt(D)/Z``).
     """
     n = T0.shape[0]
     panels = -(-(m - 1) * split // group)
@@ -167,10 +182,20 @@ def running_integral_grid(integrand, T0, step_T, tau, m: int, group: int, split:
     # tau: the running integral at its panel's left edge plus one Gauss rule from that edge to tau,
     # whose nodes join the panels' in one evaluation of the integrand
     index = np.minimum(np.maximum(np.floor((tau - T0) / (2.0 * half)), 0.0), panels - 1).astype(np.int64)
-    edge = T0 + 2.0 * half * index
+    origin = None
+    if T is None:
+        edge = T0 + 2.0 * half * index
+    else:  # the sample at the left edge of tau's panel (or, split panels to an interval, of its interval)
+        sample = np.minimum((index // split) * group, m - 1)
+        at = T[np.arange(n), sample]
+        first = sample * split // group
+        index = np.minimum(np.maximum(first + np.floor((tau - at) / (2.0 * half)), 0.0), panels - 1).astype(np.int64)
+        edge = at + 2.0 * half * (index - first)
+        origin = (at, first)
     part = 0.5 * (tau - edge)
     extra = (edge + part)[:, None] + part[:, None] * NODES  # (n, K)
-    coefficients, starts, centres, extra_values = _panel_coefficients(integrand, T0, half, panels, extra)
+    coefficients, starts, centres, extra_values = _panel_coefficients(integrand, T0, half, panels, extra, index,
+                                                                      origin)
     if group == 1:
         at_samples = starts[:, :, ::split][:, :, :m]
     else:
@@ -179,7 +204,7 @@ def running_integral_grid(integrand, T0, step_T, tau, m: int, group: int, split:
         grid[:, :, :panels] += starts[:, :, :-1, None]
         grid[:, :, panels, 0] = starts[:, :, -1]
         at_samples = grid.reshape(2, n, -1)[:, :, :m]
-    at_tau = starts[:, np.arange(n), index] + part * (extra_values @ WEIGHTS)
+    at_tau = part * (extra_values @ WEIGHTS)
     if group == 1:
         return at_samples - at_tau[:, :, None]
     at_samples -= at_tau[:, :, None]  # in the grid, which is this call's own: no second (2, n, m) array
