@@ -1,5 +1,5 @@
 """The NumPy engine's uniform-grid quadrature counts its panels from the sample at tau's panel, not from the
-first sample (``quadrature.running_integral_grid(..., T=...)``).
+first sample (``quadrature.running_integral_grid``).
 
 Counted from the first sample, ``T0 = A t_0 + tau0`` at ``|T0| ~ 20`` put the panels near the transition up to
 1e-14 away from the samples, and the drift of C with them, times ``sqrt(D)/Z``. On a tensor with

@@ -83,19 +83,22 @@ class Integrand:
         return np.stack(kp.c_integrand(s, *self.args[:3]))
 
 
-def _panel_coefficients(integrand, lo, half, panels: int, extra=None, anchor=None, origin=None):
-    """Antiderivative coefficients on equal panels ``[lo + 2 p h, lo + 2 (p + 1) h]`` of each solution.
+def _panel_coefficients(integrand, lo, half, panels: int, extra=None, origin=None):
+    """Antiderivative coefficients on equal panels ``[lo + 2 p h, lo + 2 (p + 1) h]`` of each solution, or with
+    ``origin = (at, first)`` (``(n,)`` each) on ``[at + 2 (p - first) h, at + 2 (p - first + 1) h]``: the panels
+    counted from the left edge ``at`` of panel ``first``, so that those near it sit where ``at`` is to its own
+    rounding, not to that of ``lo``.
 
     Returns ``(coefficients, starts, centres, extra_values)``: ``coefficients`` ``(2, n, P, K + 1)`` are the
     Legendre coefficients (in the panel's local coordinate, scaled by ``h``) of ``int_{left edge}^s`` of
-    the two integrand components; ``starts`` ``(2, n, P + 1)`` the running integral from ``lo`` at the
-    edges; ``extra_values`` ``(2, n, K)`` the integrand at the optional ``extra`` nodes ``(n, K)``,
+    the two integrand components; ``starts`` ``(2, n, P + 1)`` the running integral from the first panel's left
+    edge at the edges; ``extra_values`` ``(2, n, K)`` the integrand at the optional ``extra`` nodes ``(n, K)``,
     evaluated in the same call.
     """
     n, K = lo.shape[0], NODES.size
     if origin is None:
         centres = lo[:, None] + half[:, None] * (2.0 * np.arange(panels) + 1.0)  # (n, P)
-    else:  # edges counted from the left edge ``at`` of panel ``first`` (a sample): exact near it, not near lo
+    else:
         at, first = origin
         centres = at[:, None] + half[:, None] * (2.0 * (np.arange(panels)[None, :] - first[:, None]) + 1.0)
     nodes = np.empty((n, panels + (extra is not None), K))
@@ -110,14 +113,7 @@ def _panel_coefficients(integrand, lo, half, panels: int, extra=None, anchor=Non
     flat *= half[None, :, None, None]
     coefficients = flat[..., :K + 1]
     starts = np.zeros((2, n, panels + 1))
-    totals = flat[..., K + 1]
-    if anchor is None:
-        totals.cumsum(axis=2, out=starts[:, :, 1:])
-        return coefficients, starts, centres, extra_values
-    ahead = np.arange(panels)[None, :] >= anchor[:, None]
-    np.cumsum(np.where(ahead, totals, 0.0), axis=2, out=starts[:, :, 1:])
-    behind = np.where(ahead, 0.0, totals)[:, :, ::-1].cumsum(axis=2)[:, :, ::-1]
-    starts[:, :, :panels] -= behind
+    flat[..., K + 1].cumsum(axis=2, out=starts[:, :, 1:])
     return coefficients, starts, centres, extra_values
 
 
@@ -166,36 +162,32 @@ def grid_plan(A, tau0, t, widths):
     return int(group), int(split)
 
 
-def running_integral_grid(integrand, T0, step_T, tau, m: int, group: int, split: int, T=None):
-    """The running integral ``(2, n, m)`` from ``tau`` at the samples ``T0 + k step_T`` of a uniform grid.
+def running_integral_grid(integrand, T, step_T, tau, group: int, split: int):
+    """The running integral ``(2, n, m)`` from ``tau`` at the samples ``T`` ``(n, m)`` of a uniform grid of step
+    ``step_T``.
 
     Panel edges fall on the samples (``group`` intervals per panel, or ``split`` panels per interval), so
-    all samples share the same local coordinates and the evaluation is one small matrix product. With the
-    samples' own values ``T`` ``(n, m)``, the edges are counted from the sample at the left edge of ``tau``'s
-    panel and the sums run outward from it: near the transition the panels then sit where the samples are to
-    the rounding of ``T`` there, not of ``T0`` (which is up to 1e-14 off at ``|T0| ~ 20``, and the drift of C
-    with it, times ``sqrt(D)/Z``).
+    all samples share the same local coordinates and the evaluation is one small matrix product. The edges are
+    counted from the sample at the left edge of ``tau``'s panel: near the transition the panels then sit where
+    the samples are to the rounding of ``T`` there, not to that of the first sample (up to 1e-14 in ``T`` at
+    ``|T| ~ 20``, and the drift of C with it, times ``sqrt(D)/Z``).
     """
-    n = T0.shape[0]
+    n, m = T.shape
+    T0 = T[:, 0]
     panels = -(-(m - 1) * split // group)
     half = 0.5 * step_T * group / split
     # tau: the running integral at its panel's left edge plus one Gauss rule from that edge to tau,
     # whose nodes join the panels' in one evaluation of the integrand
     index = np.minimum(np.maximum(np.floor((tau - T0) / (2.0 * half)), 0.0), panels - 1).astype(np.int64)
-    origin = None
-    if T is None:
-        edge = T0 + 2.0 * half * index
-    else:  # the sample at the left edge of tau's panel (or, split panels to an interval, of its interval)
-        sample = np.minimum((index // split) * group, m - 1)
-        at = T[np.arange(n), sample]
-        first = sample * split // group
-        index = np.minimum(np.maximum(first + np.floor((tau - at) / (2.0 * half)), 0.0), panels - 1).astype(np.int64)
-        edge = at + 2.0 * half * (index - first)
-        origin = (at, first)
+    sample = np.minimum((index // split) * group, m - 1)  # at the left edge of tau's panel, or of its interval
+    at = T[np.arange(n), sample]
+    first = sample * split // group
+    index = np.minimum(np.maximum(first + np.floor((tau - at) / (2.0 * half)), 0.0), panels - 1).astype(np.int64)
+    edge = at + 2.0 * half * (index - first)
     part = 0.5 * (tau - edge)
     extra = (edge + part)[:, None] + part[:, None] * NODES  # (n, K)
-    coefficients, starts, centres, extra_values = _panel_coefficients(integrand, T0, half, panels, extra, index,
-                                                                      origin)
+    coefficients, starts, centres, extra_values = _panel_coefficients(integrand, T0, half, panels, extra,
+                                                                      (at, first))
     if group == 1:
         at_samples = starts[:, :, ::split][:, :, :m]
     else:
@@ -204,7 +196,7 @@ def running_integral_grid(integrand, T0, step_T, tau, m: int, group: int, split:
         grid[:, :, :panels] += starts[:, :, :-1, None]
         grid[:, :, panels, 0] = starts[:, :, -1]
         at_samples = grid.reshape(2, n, -1)[:, :, :m]
-    at_tau = part * (extra_values @ WEIGHTS)
+    at_tau = starts[:, np.arange(n), index] + part * (extra_values @ WEIGHTS)
     if group == 1:
         return at_samples - at_tau[:, :, None]
     at_samples -= at_tau[:, :, None]  # in the grid, which is this call's own: no second (2, n, m) array

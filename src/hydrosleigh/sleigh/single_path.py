@@ -115,8 +115,8 @@ def _drift(t, T, constants):
         step_T = A * ((t[last] - t[first]) / intervals)  # not (hi - lo): A t may be below an ulp of tau0
         group, split = kp.grid_layout(step_T / width, float(intervals))
         anchor = tau_c if lo <= tau_c <= hi else lo
-        run = q.running_integral_grid(integrand, np.array([lo]), np.array([step_T]), np.array([anchor]),
-                                      intervals + 1, int(group), int(split), T[None, first:last + 1])[:, 0]
+        run = q.running_integral_grid(integrand, T[None, first:last + 1], np.array([step_T]), np.array([anchor]),
+                                      int(group), int(split))[:, 0]
         if anchor != tau_c:
             run -= _composite(integrand, lo, tau_c, width)[:, None]
         if inside == T.size:  # every sample inside the window: the quadrature's own array, not a copy of it

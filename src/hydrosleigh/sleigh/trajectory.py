@@ -183,7 +183,7 @@ def _drift(integrand, A, tau0, T, t):
     plan = q.grid_plan(A, tau0, t, integrand.widths)
     if plan is not None:
         step_T = A * ((t[-1] - t[0]) / (t.shape[-1] - 1))
-        return q.running_integral_grid(integrand, T[:, 0], step_T, tau0, t.shape[-1], *plan, T), False
+        return q.running_integral_grid(integrand, T, step_T, tau0, *plan), False
     return q.running_integral_general(integrand, kp.clamp(T), kp.clamp(tau0)), True
 
 
