@@ -222,11 +222,11 @@ def explicit_grid_fields(J, L1, L2, M, Z, D, E, alpha, beta, c1, c2, energy_scal
     if code != TRANSITION or not (math.isfinite(H) and math.isfinite(A)):
         return False
     m = t.size
-    reaction_in = np.empty((1, 4))
-    reaction_in[0, 0], reaction_in[0, 1], reaction_in[0, 2], reaction_in[0, 3] = physical
+    tensor_row = np.empty((1, 4))  # physical as the (1, 4) rows solution_states takes
+    tensor_row[0, 0], tensor_row[0, 1], tensor_row[0, 2], tensor_row[0, 3] = physical
     gamma = np.empty(TAIL_TERMS + 1, dtype=np.complex128)
     solution_states(0, A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0, t, nodes, weights,
-                    antiderivative_t, fields[0:1], fields[1:2], fields[9:10], fields[3:4], fields[4:5], reaction_in,
+                    antiderivative_t, fields[0:1], fields[1:2], fields[9:10], fields[3:4], fields[4:5], tensor_row,
                     fields[5:9].reshape((1, 4, m)), gamma)
     for k in range(m):
         fields[2, k], fields[10, k], fields[11, k], fields[12, k] = 0.0, t[k], H, 0.0

@@ -23,7 +23,7 @@ from ..errors import InertiaError
 from ..kernels import sleigh as ks
 from .planar_inertia import PlanarInertia, check_line_energy
 
-__all__ = ["ASYMPTOTIC_NAMES", "Asymptotics", "asymptotic_data", "center_distance", "check_line_energy", "check_scale",
+__all__ = ["ASYMPTOTIC_NAMES", "Asymptotics", "asymptotic_data", "center_distance", "check_scale",
            "has_invariant_measure", "limit_radius", "rotation_name"]
 
 # the order of hydrosleigh.kernels.sleigh.asymptotic_fields

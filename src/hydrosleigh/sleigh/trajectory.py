@@ -294,7 +294,6 @@ def exact_fields(sol, t, x0: float = 0.0, y0: float = 0.0, engine: str = "auto")
     return xi, momenta[:, :3], momenta[:, 3:], phi, position
 
 
-
 def physical_constants(inertia) -> tuple:
     """``J, L2, M, sqrt D`` of the tensor: the momenta and the reaction (:mod:`hydrosleigh.kernels.reaction`)
     are wanted in it, not in the normalised one."""
