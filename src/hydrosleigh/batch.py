@@ -23,6 +23,7 @@ References
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -78,6 +79,9 @@ class BatchTrajectories:
         The constants of the explicit solution (``sigma`` as float: ``+-1``, 0 off the transition).
     regime : (n,) int8 array
         Index into :data:`REGIMES` (:attr:`hydrosleigh.sleigh.records.Regime.code`).
+
+    ``omega, v1, phi, x, y`` are the rows of one ``(5, n, m)`` array: a field kept alone keeps the block alive
+    (``.copy()`` it to free the rest).
     """
 
     t: np.ndarray
@@ -218,7 +222,9 @@ def _check_output_size(n: int, m: int, max_bytes: int | None) -> None:
 def _run(cases: _Cases, rows: np.ndarray, t: np.ndarray, engine: str) -> BatchTrajectories:
     """The trajectories of the cases ``rows``."""
     shape = (rows.size, t.size)
-    omega, v1, phi, x, y = (np.empty(shape) for _ in range(5))
+    # one block of the five fields: one mapping (in huge pages where the system allows) that the allocator
+    # reuses from call to call, where five arrays took 4,000 page faults per call of 3000 x 201
+    omega, v1, phi, x, y = np.empty((5,) + shape)
     regime = cases.regime[rows]
     moving = regime == TRANSITION
     step = max(1, _CHUNK_ELEMENTS // t.size)
@@ -229,22 +235,29 @@ def _run(cases: _Cases, rows: np.ndarray, t: np.ndarray, engine: str) -> BatchTr
         omega[local], v1[local] = cases.omega0[g, None], cases.v10[g, None]
         phi[local], x[local], y[local] = ks.uniform_motion(cases.omega0[g, None], cases.v10[g, None], t[None, :],
                                                            cases.phi0[g, None], cases.x0[g, None], cases.y0[g, None])
-    for local in _transition_chunks(cases, rows, np.flatnonzero(moving), t.size, engine):
-        if local[-1] - local[0] == local.size - 1:  # a run of cases: written in place
-            run = slice(int(local[0]), int(local[-1]) + 1)
-            transition_states(cases.record(rows[local]), t, engine, [a[run] for a in (omega, v1, phi, x, y)])
-            continue
-        omega[local], v1[local], phi[local], x[local], y[local] = transition_states(cases.record(rows[local]), t,
-                                                                                    engine)
     state = (omega, v1, phi, x, y)
+    for local in _transition_chunks(cases, rows, np.flatnonzero(moving), t.size, engine):
+        if local[-1] - local[0] == local.size - 1:  # a run of cases: views (the compiled engine writes into them)
+            run = slice(int(local[0]), int(local[-1]) + 1)
+            transition_states(cases.record(rows[local]), t, engine, [a[run] for a in state])
+        else:
+            transition_states(cases.record(rows[local]), t, engine, state, local)
     for name, values in zip(("omega", "v1", "phi", "x", "y"), state, strict=True):
-        if not np.isfinite(values).all():
+        if not _all_finite(values):
             i = int(rows[np.argmax(~np.isfinite(values).all(axis=1))])
             largest = float(np.abs(t).max())
             raise HydrosleighError(f"t: {name} of case {i} is not representable in float64 at |t| = {largest:g} "
                                    f"(A |t| = {float(cases.solution[1][i]) * largest:g})")
     return BatchTrajectories(t, *state, energy=cases.energy[rows], A=cases.solution[1][rows],
                              sigma=cases.solution[2][rows], tau0=cases.solution[3][rows], regime=regime)
+
+
+def _all_finite(values: np.ndarray) -> bool:
+    """Whether every element is finite: a finite sum says so in one pass without a temporary (a NaN or an
+    infinity makes it non-finite); only an overflowing one needs the elementwise test."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        total = float(np.add.reduce(values, axis=None))
+    return math.isfinite(total) or bool(np.isfinite(values).all())
 
 
 def _transition_chunks(cases: _Cases, rows: np.ndarray, moving: np.ndarray, samples: int, engine: str):

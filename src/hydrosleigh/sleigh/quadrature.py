@@ -14,13 +14,15 @@ so every sample has the same local coordinate and the evaluation is one small ma
 from __future__ import annotations
 
 import functools
+from typing import NamedTuple
 
 import numpy as np
 
 from .._threads import matmul
 from ..kernels import positions as kp
 
-__all__ = ["ANTIDERIVATIVE_T", "Integrand", "running_integral_general", "grid_plan", "running_integral_grid"]
+__all__ = ["ANTIDERIVATIVE_T", "Integrand", "Layout", "choose_layout", "general_panels", "grid_plan",
+           "running_integral", "running_integral_general", "running_integral_grid"]
 
 NODES, WEIGHTS = np.polynomial.legendre.leggauss(kp.GAUSS_ORDER)
 
@@ -70,31 +72,34 @@ class Integrand:
         if (isinstance(line, bool) and isinstance(sigma_c1, float) and isinstance(alpha, float)
                 and isinstance(offset_phi, float) and isinstance(beta, float) and isinstance(sigma_c2, float)):
             self.args, self.any_line = values, bool(line)
-            self.widths = np.full(1, kp.panel_width(alpha, sigma_c1))
             return
         k3 = lambda a: np.reshape(a, (-1, 1, 1))  # noqa: E731 - (n,) parameters against (n, P, K) nodes
         self.args = tuple(k3(a) for a in values)
         self.any_line = bool(np.any(line))
-        self.widths = np.reshape(kp.panel_width(alpha, sigma_c1), -1)
+
+    @functools.cached_property
+    def widths(self) -> np.ndarray:
+        """The largest panel width of each solution, ``(n,)`` (:func:`~hydrosleigh.kernels.positions.panel_width`;
+        computed when asked: callers that know their layout never do)."""
+        sigma_c1, alpha = self.args[0], self.args[1]
+        return np.reshape(kp.panel_width(alpha, sigma_c1), -1)
 
     def __call__(self, s):
+        return np.stack(self.components(s))
+
+    def components(self, s):
+        """The two components at the nodes ``s``, as two arrays of the shape of ``s`` (not stacked: no copy)."""
         if self.any_line:
-            return np.stack(kp.integrand(s, *self.args))
-        return np.stack(kp.c_integrand(s, *self.args[:3]))
+            return kp.integrand(s, *self.args)
+        return kp.c_integrand(s, *self.args[:3])
 
 
-def _panel_coefficients(integrand, lo, half, panels: int, extra=None, origin=None):
-    """Antiderivative coefficients on equal panels ``[lo + 2 p h, lo + 2 (p + 1) h]`` of each solution, or with
-    ``origin = (at, first)`` (``(n,)`` each) on ``[at + 2 (p - first) h, at + 2 (p - first + 1) h]``: the panels
-    counted from the left edge ``at`` of panel ``first``, so that those near it sit where ``at`` is to its own
-    rounding, not to that of ``lo``.
-
-    Returns ``(coefficients, starts, centres, extra_values)``: ``coefficients`` ``(2, n, P, K + 1)`` are the
-    Legendre coefficients (in the panel's local coordinate, scaled by ``h``) of ``int_{left edge}^s`` of
-    the two integrand components; ``starts`` ``(2, n, P + 1)`` the running integral from the first panel's left
-    edge at the edges; ``extra_values`` ``(2, n, K)`` the integrand at the optional ``extra`` nodes ``(n, K)``,
-    evaluated in the same call.
-    """
+def _panel_nodes(lo, half, panels: int, extra=None, origin=None):
+    """Gauss nodes ``(n, P [+ 1], K)`` of equal panels ``[lo + 2 p h, lo + 2 (p + 1) h]`` of each solution, or
+    with ``origin = (at, first)`` (``(n,)`` each) of ``[at + 2 (p - first) h, at + 2 (p - first + 1) h]``: the
+    panels counted from the left edge ``at`` of panel ``first``, so that those near it sit where ``at`` is to
+    its own rounding, not to that of ``lo``. The optional ``extra`` nodes ``(n, K)`` are row ``P``. Returns the
+    nodes and the panels' centres ``(n, P)``."""
     n, K = lo.shape[0], NODES.size
     if origin is None:
         centres = lo[:, None] + half[:, None] * (2.0 * np.arange(panels) + 1.0)  # (n, P)
@@ -105,16 +110,39 @@ def _panel_coefficients(integrand, lo, half, panels: int, extra=None, origin=Non
     np.add(centres[:, :, None], half[:, None, None] * NODES, out=nodes[:, :panels])
     if extra is not None:
         nodes[:, panels] = extra
-    values = integrand(nodes)  # (2, n, P [+ 1], K)
-    extra_values = values[:, :, panels, :] if extra is not None else None
-    # one product gives the antiderivative's coefficients and, in the last column, its value at +1
-    flat = matmul(values[:, :, :panels, :].reshape(-1, K), _ANTIDERIVATIVE_TOTAL)  # (2 n P, K + 2)
-    flat = flat.reshape(2, n, panels, K + 2)
+    return nodes, centres
+
+
+def _panel_sums(values, half, weights):
+    """``h`` times the products of the integrand's two components ``values`` (two ``(n, R, K)`` arrays, at each
+    panel's nodes) with the columns of ``weights`` ``(K, w)``: ``(2, n, R, w)`` (a matrix product over every row
+    of each component: no copy of them)."""
+    n, rows, K = values[0].shape
+    flat = np.empty((2, n, rows, weights.shape[1]))
+    for component, out in zip(values, flat, strict=True):
+        matmul(component.reshape(-1, K), weights, out=out.reshape(-1, weights.shape[1]))
     flat *= half[None, :, None, None]
-    coefficients = flat[..., :K + 1]
-    starts = np.zeros((2, n, panels + 1))
-    flat[..., K + 1].cumsum(axis=2, out=starts[:, :, 1:])
-    return coefficients, starts, centres, extra_values
+    return flat
+
+
+def _starts(totals):
+    """The running integral at the panel edges ``(2, n, P + 1)`` from the panels' integrals ``(2, n, P)``."""
+    starts = np.zeros(totals.shape[:2] + (totals.shape[2] + 1,))
+    totals.cumsum(axis=2, out=starts[:, :, 1:])
+    return starts
+
+
+def _panel_coefficients(integrand, lo, half, panels: int):
+    """Antiderivative coefficients on the equal panels of :func:`_panel_nodes`.
+
+    Returns ``(coefficients, starts, centres)``: ``coefficients`` ``(2, n, P, K + 1)`` are the Legendre
+    coefficients (in the panel's local coordinate, scaled by ``h``) of ``int_{left edge}^s`` of the two integrand
+    components; ``starts`` ``(2, n, P + 1)`` the running integral from the first panel's left edge at the edges.
+    """
+    nodes, centres = _panel_nodes(lo, half, panels)
+    # one product gives the antiderivative's coefficients and, in the last column, its value at +1
+    flat = _panel_sums(integrand.components(nodes), half, _ANTIDERIVATIVE_TOTAL)  # (2, n, P, K + 2)
+    return flat[..., :-1], _starts(flat[..., -1]), centres
 
 
 def _evaluate_running(coefficients, starts, centres, half, points, panels):
@@ -130,16 +158,24 @@ def _evaluate_running(coefficients, starts, centres, half, points, panels):
     return starts[:, rows, index] + np.einsum("nrk,cnrk->cnr", basis, picked)
 
 
-def running_integral_general(integrand, T, tau):
+def general_panels(low, high, tau, widths) -> int:
+    """The count of panels that :func:`running_integral_general` takes for every solution: the most any needs
+    over its window from ``min(low, tau)`` to ``max(high, tau)`` (all ``(n,)``, clamped), at least one."""
+    return int(np.max(np.maximum(np.ceil((np.maximum(high, tau) - np.minimum(low, tau)) / widths), 1.0)))
+
+
+def running_integral_general(integrand, T, tau, panels: int | None = None):
     """``int_{tau_i}^{T_ik} integrand_i(s) ds`` (two components, ``(2, n, m)``) for any samples.
 
-    ``T`` ``(n, m)`` and ``tau`` ``(n,)`` are already clamped to ``[-T_CUT, T_CUT]``.
+    ``T`` ``(n, m)`` and ``tau`` ``(n,)`` are already clamped to ``[-T_CUT, T_CUT]``; ``panels`` (default
+    :func:`general_panels` of these solutions) may be that of a larger set they belong to.
     """
     lo = np.minimum(np.min(T, axis=1), tau)
     hi = np.maximum(np.max(T, axis=1), tau)
-    panels = int(np.max(np.maximum(np.ceil((hi - lo) / integrand.widths), 1.0)))
+    if panels is None:
+        panels = general_panels(lo, hi, tau, integrand.widths)
     half = (hi - lo) / (2.0 * panels)
-    coefficients, starts, centres, _ = _panel_coefficients(integrand, lo, half, panels)
+    coefficients, starts, centres = _panel_coefficients(integrand, lo, half, panels)
     running = _evaluate_running(coefficients, starts, centres, half, np.concatenate([T, tau[:, None]], 1),
                                 panels)
     return running[:, :, :-1] - running[:, :, -1:]
@@ -186,18 +222,56 @@ def running_integral_grid(integrand, T, step_T, tau, group: int, split: int):
     edge = at + 2.0 * half * (index - first)
     part = 0.5 * (tau - edge)
     extra = (edge + part)[:, None] + part[:, None] * NODES  # (n, K)
-    coefficients, starts, centres, extra_values = _panel_coefficients(integrand, T0, half, panels, extra,
-                                                                      (at, first))
+    nodes, _ = _panel_nodes(T0, half, panels, extra, (at, first))
+    values = integrand.components(nodes)  # (n, P + 1, K) each: row P at the extra nodes
+    at_extra = np.stack([component[:, panels] @ WEIGHTS for component in values])
+    flat = _panel_sums(values, half, _ANTIDERIVATIVE_TOTAL)  # (2, n, P + 1, K + 2): row P unused
+    starts = _starts(flat[:, :, :panels, -1])
+    at_tau = starts[:, np.arange(n), index] + part * at_extra
     if group == 1:
-        at_samples = starts[:, :, ::split][:, :, :m]
-    else:
-        grid = np.empty((2, n, panels + 1, group))  # sample p * group + j at [p, j]; the last at [panels, 0]
-        matmul(coefficients, _group_basis_T(group), out=grid[:, :, :panels])
-        grid[:, :, :panels] += starts[:, :, :-1, None]
-        grid[:, :, panels, 0] = starts[:, :, -1]
-        at_samples = grid.reshape(2, n, -1)[:, :, :m]
-    at_tau = starts[:, np.arange(n), index] + part * (extra_values @ WEIGHTS)
-    if group == 1:
-        return at_samples - at_tau[:, :, None]
+        return starts[:, :, ::split][:, :, :m] - at_tau[:, :, None]
+    grid = np.empty((2, n, panels + 1, group))  # sample p * group + j at [p, j]; the last at [panels, 0]
+    matmul(flat[:, :, :panels, :-1], _group_basis_T(group), out=grid[:, :, :panels])
+    grid[:, :, :panels] += starts[:, :, :-1, None]
+    grid[:, :, panels, 0] = starts[:, :, -1]
+    at_samples = grid.reshape(2, n, -1)[:, :, :m]
     at_samples -= at_tau[:, :, None]  # in the grid, which is this call's own: no second (2, n, m) array
     return at_samples
+
+
+class Layout(NamedTuple):
+    """The panels of a set of solutions: ``plan`` ``(group, split)`` of the panel-per-samples path
+    (:func:`grid_plan`), or ``None`` and the count of clamped ``panels`` of the general one."""
+
+    plan: tuple[int, int] | None
+    panels: int
+
+    def nodes_per_row(self, m: int) -> int:
+        """The largest temporaries of :func:`running_integral` per solution on ``m`` samples, in floats: the
+        integrand's nodes, and on the general path its Legendre values and coefficients at each sample."""
+        K = NODES.size
+        if self.plan is not None:
+            group, split = self.plan
+            return (-(-(m - 1) * split // group) + 1) * K
+        return self.panels * K + 3 * (m + 1) * (K + 1)
+
+
+def choose_layout(A, tau0, widths, t) -> Layout:
+    """The :class:`Layout` of :func:`running_integral` for all the solutions ``(n,)`` of panel ``widths`` on the
+    times ``t`` (``(m,)`` or ``(n, m)``): the grid path's where it applies, else the general path's panels over
+    the widest clamped window (``T = A t + tau0`` is monotone in ``t``: its ends are those of ``t``). Rows of
+    the solutions run on it give, each, their values in one call on all of them."""
+    plan = grid_plan(A, tau0, t, widths)
+    if plan is not None:
+        return Layout(plan, 0)
+    low, high = (t.min(axis=-1), t.max(axis=-1)) if t.ndim == 2 else (t.min(), t.max())
+    return Layout(None, general_panels(kp.clamp(A * low + tau0), kp.clamp(A * high + tau0), kp.clamp(tau0), widths))
+
+
+def running_integral(integrand, A, tau0, T, t, layout: Layout):
+    """The running integral ``int_{tau0}^{T}`` of the integrand, ``(2, n, m)``, on the ``layout``, and whether it
+    was clamped to ``|T| <= T_CUT`` (the general path)."""
+    if layout.plan is not None:
+        step_T = A * ((t[-1] - t[0]) / (t.shape[-1] - 1))
+        return running_integral_grid(integrand, T, step_T, tau0, *layout.plan), False
+    return running_integral_general(integrand, kp.clamp(T), kp.clamp(tau0), layout.panels), True

@@ -48,11 +48,14 @@ __all__ = ["NODE_BUDGET", "T_CUT", "exact_configuration", "exact_fields", "exact
 
 T_CUT = kp.T_CUT
 NODE_BUDGET = 1 << 20  # integrand nodes evaluated at once (bounded memory for batches of any mix)
+BLOCK_SAMPLES = 1 << 14  # (solutions x samples) per pass of the NumPy engine: its temporaries stay in the L2 cache
+BLOCK_NODES = 1 << 16  # integrand nodes per pass, likewise
 
 
-def transition_states(sol: SolutionArrays, t, engine: str = "numpy", out=None):
+def transition_states(sol: SolutionArrays, t, engine: str = "numpy", out=None, rows=None):
     """``(omega, v1, phi, x, y)`` of many transition-regime solutions at once, each ``(n, m)`` (into the five
-    arrays ``out`` when given: the compiled engine writes there directly).
+    arrays ``out`` when given, at their ``rows``, an index array of ``n`` (default the first ``n``): the
+    engines write there directly).
 
     ``t`` is ``(m,)`` (shared) or ``(n, m)``; ``Z = 0`` and ``Z != 0`` solutions may be mixed. ``omega, v1``
     are eq. (20) of [1]_, ``phi`` eq. (22); a uniform grid spanning ``t = 0`` takes the panel-per-samples
@@ -62,26 +65,41 @@ def transition_states(sol: SolutionArrays, t, engine: str = "numpy", out=None):
     """
     t = np.asarray(t, dtype=np.float64)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        fast = _numba_states(sol, t, out=out) if engine == "numba" else None
-        state = fast[0] if fast is not None else _states(sol, t, "numpy")
+        fast = _numba_states(sol, t, out=out if rows is None else None) if engine == "numba" else None
+        if fast is None:
+            state = _states(sol, t, "numpy", out, rows)
+            _near_classical_fix(sol, t, state, rows)
+            return state
+        state = fast[0]
         _near_classical_fix(sol, t, state)
-    if out is not None and fast is None:
-        for target, values in zip(out, state, strict=True):
-            target[...] = values
-        return out
+    if out is not None and rows is not None:
+        return _put(out, rows, state)
     return state
 
 
-def _near_classical_fix(sol: SolutionArrays, t: np.ndarray, state) -> None:
-    """Positions of the near-classical rows of ``state`` (:func:`near_classical`) replaced in place."""
+def _put(out, rows, state):
+    """``state`` (five arrays) written into ``out`` at ``rows`` (``None``: the first rows) and ``out`` returned;
+    ``state`` itself when ``out`` is ``None``."""
+    if out is None:
+        return state
+    where = slice(0, len(state[0])) if rows is None else rows
+    for target, values in zip(out, state, strict=True):
+        target[where] = values
+    return out
+
+
+def _near_classical_fix(sol: SolutionArrays, t: np.ndarray, state, rows=None) -> None:
+    """Positions of the near-classical solutions replaced in place in ``state``, at their ``rows`` of it
+    (default the first ones)."""
     if len(sol) == 1:  # in floats: NumPy calls on one-element arrays cost more than the test
-        rows = [0] if near_classical(*(float(a[0]) for a in (sol.beta, sol.c2, sol.Z, sol.L1))) else []
+        which = [0] if near_classical(*(float(a[0]) for a in (sol.beta, sol.c2, sol.Z, sol.L1))) else []
     else:
-        rows = np.flatnonzero(near_classical(sol.beta, sol.c2, sol.Z, sol.L1))
-    if len(rows):
-        x, y = _near_classical_positions(sol.take(rows), t if t.ndim == 1 else t[rows])
-        state[3][rows] = x
-        state[4][rows] = y
+        which = np.flatnonzero(near_classical(sol.beta, sol.c2, sol.Z, sol.L1))
+    if len(which):
+        x, y = _near_classical_positions(sol.take(which), t if t.ndim == 1 else t[which])
+        target = which if rows is None else rows[which]
+        state[3][target] = x
+        state[4][target] = y
 
 
 def near_classical(beta, c2, Z, L1):
@@ -116,37 +134,64 @@ def _near_classical_positions(sol: SolutionArrays, t: np.ndarray):
     return sol.x0[:, None] + drift[0] + x, sol.y0[:, None] + drift[1] + y
 
 
-def _states(sol: SolutionArrays, t: np.ndarray, engine: str):
+def _states(sol: SolutionArrays, t: np.ndarray, engine: str, out=None, rows=None):
     """The point-C form of :func:`transition_states` (P integrated directly for ``Z = 0``) on the NumPy engine
-    (``engine`` is passed on to the groups)."""
+    (``engine`` is passed on to the groups), into ``out`` at ``rows`` when given (:func:`_put`)."""
     groups = _memory_groups(sol, t)
     if groups is not None:  # solutions of very different panel needs: bounded memory, group by group
-        state = [np.empty((len(sol), t.shape[-1])) for _ in range(5)]
-        for rows in groups:
-            part = _states(sol.take(rows), t if t.ndim == 1 else t[rows], "numpy")
-            for full, values in zip(state, part, strict=True):
-                full[rows] = values
-        return state
+        if out is None:
+            out, rows = [np.empty((len(sol), t.shape[-1])) for _ in range(5)], None
+        for group in groups:
+            _states(sol.take(group), t if t.ndim == 1 else t[group], "numpy", out,
+                    group if rows is None else rows[group])
+        return out
     if len(sol) == 1 and single_path.applicable(float(sol.Z[0]), t):  # the closed forms past T_CUT
-        return single_path.single_states(tuple(float(a[0]) for a in sol.arrays()), t, None)[0]
-    return _numpy_states(sol, t)
+        return _put(out, rows, single_path.single_states(tuple(float(a[0]) for a in sol.arrays()), t, None)[0])
+    return _numpy_states(sol, t, out, rows)
 
 
-def _numpy_states(sol: SolutionArrays, t: np.ndarray):
-    # per-solution constants against (n, m) samples: columns, or floats for one solution (cheaper than
-    # NumPy calls on one-element arrays)
+def _numpy_states(sol: SolutionArrays, t: np.ndarray, out=None, rows=None):
+    """The NumPy engine's states of the solutions (into ``out`` at ``rows`` when given, :func:`_put`), in
+    blocks of rows that share the quadrature's layout (:func:`hydrosleigh.sleigh.quadrature.choose_layout`,
+    decided once for all of them: each row's values are those of one call on the whole set) and whose
+    temporaries stay in the L2 cache (:data:`BLOCK_SAMPLES`, :data:`BLOCK_NODES`)."""
+    n, m = len(sol), t.shape[-1]
+    columns = _columns(sol)
+    layout = q.choose_layout(sol.A, sol.tau0, kp.panel_width(sol.alpha, sol.sigma * sol.c1), t)
+    step = n if n == 1 else max(1, min(BLOCK_SAMPLES // m, BLOCK_NODES // layout.nodes_per_row(m)))
+    if step >= n:
+        return _put(out, rows, _numpy_block(columns, sol.A, sol.tau0, t, layout))
+    if out is None:
+        out, rows = [np.empty((n, m)) for _ in range(5)], None
+    for start in range(0, n, step):
+        block = slice(start, start + step)
+        part = _numpy_block([a[block] for a in columns], sol.A[block], sol.tau0[block],
+                            t if t.ndim == 1 else t[block], layout)
+        _put(out, block if rows is None else rows[block], part)
+    return out
+
+
+def _columns(sol: SolutionArrays) -> list:
+    """``A, alpha, beta, sigma c1, sigma c2``, the constant of the heading, the body coordinate and the scale of
+    the point C, its position at ``t = 0``, ``tau0`` and whether ``Z = 0``: per-solution columns against
+    ``(n, m)`` samples, or floats for one solution (cheaper than NumPy calls on one-element arrays)."""
     col = (lambda a: float(a[0])) if len(sol) == 1 else (lambda a: a[:, None])  # noqa: E731
     A, tau0, sigma, alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0 = (col(a) for a in sol.arrays())
     sigma_c1, sigma_c2 = sigma * c1, sigma * c2
     offset_phi = ks.heading_offset(tau0, sigma_c1, alpha, phi0)
     offset, scale = ks.point_c(sigma, Z, L1, D)
     cx0, cy0 = ks.body_point(x0, y0, phi0, offset)
+    return [A, alpha, beta, sigma_c1, sigma_c2, offset_phi, offset, scale, cx0, cy0, tau0, sol.Z == 0.0]
+
+
+def _numpy_block(columns, A_rows, tau0_rows, t: np.ndarray, layout):
+    """``(omega, v1, phi, x, y)`` of the solutions of ``columns`` (:func:`_columns`) in one pass."""
+    A, alpha, beta, sigma_c1, sigma_c2, offset_phi, offset, scale, cx0, cy0, tau0, line = columns
     T = A * (t if t.ndim == 2 else t[None, :]) + tau0  # (n, m)
     phi, sech = ks.heading(T, sigma_c1, alpha, offset_phi)
     u_omega, u_v1 = ks.unit_velocities(alpha, beta, sigma_c1, sigma_c2, np.tanh(T), sech)
-    line = sol.Z == 0.0
     integrand = q.Integrand(sigma_c1, alpha, offset_phi, line, beta, sigma_c2)
-    drift, clamped = _drift(integrand, sol.A, sol.tau0, T, t)
+    drift, clamped = q.running_integral(integrand, A_rows, tau0_rows, T, t, layout)
     x, y = ks.body_point(drift[0] * scale + cx0, drift[1] * scale + cy0, phi, -offset)
     if clamped and np.any(line):  # Z = 0 past the cut: straight lines with the limit speed A beta sign(T)
         beyond = line[:, None] & (np.abs(T) > T_CUT)
@@ -175,16 +220,6 @@ def _memory_groups(sol: SolutionArrays, t: np.ndarray):
             groups.append(order[start:stop])
             start = stop
     return groups
-
-
-def _drift(integrand, A, tau0, T, t):
-    """The running integral ``int_{tau0}^{T}`` of the integrand, ``(2, n, m)``, by the cheaper path, and
-    whether it was clamped to ``|T| <= T_CUT``."""
-    plan = q.grid_plan(A, tau0, t, integrand.widths)
-    if plan is not None:
-        step_T = A * ((t[-1] - t[0]) / (t.shape[-1] - 1))
-        return q.running_integral_grid(integrand, T, step_T, tau0, *plan), False
-    return q.running_integral_general(integrand, kp.clamp(T), kp.clamp(tau0)), True
 
 
 def _numba_states(sol: SolutionArrays, t: np.ndarray, physical=None, out=None):
