@@ -48,7 +48,7 @@ __all__ = ["NODE_BUDGET", "T_CUT", "exact_configuration", "exact_fields", "exact
 
 T_CUT = kp.T_CUT
 NODE_BUDGET = 1 << 20  # integrand nodes evaluated at once (bounded memory for batches of any mix)
-BLOCK_SAMPLES = 1 << 14  # (solutions x samples) per pass of the NumPy engine: its temporaries stay in the L2 cache
+BLOCK_SAMPLES = 1 << 16  # (solutions x samples) per pass of the NumPy engine: its temporaries stay in the caches
 BLOCK_NODES = 1 << 16  # integrand nodes per pass, likewise
 
 
@@ -154,7 +154,7 @@ def _numpy_states(sol: SolutionArrays, t: np.ndarray, out=None, rows=None):
     """The NumPy engine's states of the solutions (into ``out`` at ``rows`` when given, :func:`_put`), in
     blocks of rows that share the quadrature's layout (:func:`hydrosleigh.sleigh.quadrature.choose_layout`,
     decided once for all of them: each row's values are those of one call on the whole set) and whose
-    temporaries stay in the L2 cache (:data:`BLOCK_SAMPLES`, :data:`BLOCK_NODES`)."""
+    temporaries stay in the caches (:data:`BLOCK_SAMPLES`, :data:`BLOCK_NODES`)."""
     n, m = len(sol), t.shape[-1]
     columns = _columns(sol)
     layout = q.choose_layout(sol.A, sol.tau0, kp.panel_width(sol.alpha, sol.sigma * sol.c1), t)
