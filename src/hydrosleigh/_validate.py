@@ -20,7 +20,7 @@ from .errors import HydrosleighError, InertiaError
 
 __all__ = ["MAX_MAGNITUDE", "TOO_LARGE", "ROTATION_TOLERANCE", "finite_float", "real_array", "finite_array",
            "finite_vector", "time_grid", "symmetric_positive_definite", "rotation_matrix", "check_options",
-           "checked_options", "as_sequence", "SUBNORMAL", "SMALLEST_NORMAL", "subnormal"]
+           "checked_options", "as_sequence", "SUBNORMAL", "SMALLEST_NORMAL", "subnormal", "plain_initial_data"]
 
 # Inputs beyond this magnitude are refused: products of a few of them (E = J Z^2, the energy times E, ...)
 # would overflow float64, and no physical sleigh needs them in any consistent units.
@@ -34,6 +34,25 @@ _TINY = np.finfo(np.float64).tiny
 SMALLEST_NORMAL = float(_TINY)
 #: the message for a subnormal initial velocity: the explicit solution divides by an amplitude of its size
 SUBNORMAL = f"must be 0 or at least {_TINY:.3g} in magnitude (a subnormal number has lost its digits)"
+
+
+_PLAIN = (float, int, np.float64)
+
+
+def plain_initial_data(omega0, v10, phi0, x0, y0) -> tuple | None:
+    """The five initial values as floats when each is a ``float``, ``int`` or ``numpy.float64`` of at most
+    ``MAX_MAGNITUDE`` in magnitude (NaN and infinities fail) and ``omega0, v10`` are 0 or normal; else ``None``:
+    the common case of what :func:`finite_float` accepts (``normal=True`` for the velocities), in a few
+    comparisons, for the one-call trajectory paths. ``None`` sends the values through :func:`finite_float`,
+    which names what is wrong, if anything is."""
+    values = (omega0, v10, phi0, x0, y0)
+    for value in values:
+        if type(value) not in _PLAIN or not abs(value) <= MAX_MAGNITUDE:
+            return None
+    omega0, v10, phi0, x0, y0 = (float(value) for value in values)
+    if 0.0 < abs(omega0) < SMALLEST_NORMAL or 0.0 < abs(v10) < SMALLEST_NORMAL:
+        return None
+    return omega0, v10, phi0, x0, y0
 
 
 def finite_float(value, name: str, *, positive: bool = False, nonnegative: bool = False,

@@ -25,11 +25,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._types import PlanarTrajectory
-from .._validate import MAX_MAGNITUDE, SMALLEST_NORMAL
+from .._validate import MAX_MAGNITUDE, SMALLEST_NORMAL, plain_initial_data
 from ..kernels import samples as ksm
 from ..kernels._jit import compiled
 from . import quadrature as q
+from . import single_path
 from .engine import runs_compiled
 from .trajectory import near_classical, physical_constants
 
@@ -47,7 +47,7 @@ def kernel_constants(inertia) -> tuple | None:
     return (n.J, n.L1, n.L2, n.M, n.Z, D, E, alpha, beta, c1, c2, n.scale, physical_constants(inertia))
 
 
-def trajectory(constants: tuple, omega0, v10, t, phi0, x0, y0, engine) -> PlanarTrajectory | None:
+def trajectory(constants: tuple, omega0, v10, t, phi0, x0, y0, engine):
     """The exact :class:`~hydrosleigh._types.PlanarTrajectory` from ``(omega0, v10, phi0, x0, y0)`` at ``t = 0``,
     sampled at ``t``, of the sleigh whose tensor gave ``constants`` (:func:`kernel_constants`), when ``engine``
     resolves to ``"numba"`` and the compiled call applies (module docstring); else ``None``. Raises nothing of
@@ -58,27 +58,11 @@ def trajectory(constants: tuple, omega0, v10, t, phi0, x0, y0, engine) -> Planar
     if not (flags is not None and t.dtype == np.float64 and t.ndim == 1 and flags.c_contiguous and flags.writeable
             and runs_compiled(engine, t.size, "trajectory")):
         return None
-    values = tuple(map(_plain_float, (omega0, v10, phi0, x0, y0)))
-    if None in values or 0.0 < abs(values[0]) < SMALLEST_NORMAL or 0.0 < abs(values[1]) < SMALLEST_NORMAL:
+    values = plain_initial_data(omega0, v10, phi0, x0, y0)
+    if values is None:
         return None
-    # column-major: each field a contiguous column, as exact_fields lays them out
-    block = np.empty((t.size, 13), order="F")
+    block = np.empty((t.size, single_path.FIELD_BLOCK), order="F")  # each field a contiguous column
     if not compiled(ksm.explicit_grid_fields)(*constants, *values, t, MAX_MAGNITUDE, SMALLEST_NORMAL, q.NODES,
                                               q.WEIGHTS, q.ANTIDERIVATIVE_T, block.T):
         return None
-    return PlanarTrajectory._of_fields(t=block[:, 10], xi=block[:, :3], mu=block[:, 5:8],
-                                       multipliers=block[:, 8:9], orientation=block[:, 9],
-                                       position=block[:, 3:5], energy=block[:, 11],
-                                       constraint_residual=block[:, 12:], method="exact")
-
-
-_PLAIN = (float, int, np.float64)
-
-
-def _plain_float(value) -> float | None:
-    """``value`` as a float if it is a float, an int or a ``numpy.float64`` of at most ``MAX_MAGNITUDE`` in
-    magnitude (NaN and infinities fail), else ``None``: a part of what
-    :func:`~hydrosleigh._validate.finite_float` accepts."""
-    if type(value) in _PLAIN and abs(value) <= MAX_MAGNITUDE:
-        return float(value)
-    return None
+    return single_path.trajectory_of_block(block)

@@ -19,7 +19,7 @@ from .._validate import finite_float, finite_vector, time_grid
 from ..errors import HydrosleighError
 from ..kernels import circulation, circulation_paths
 from ..kernels import sleigh as kernel_sleigh
-from . import compiled_path
+from . import compiled_path, single_path
 from .asymptotics import Asymptotics, asymptotic_data, has_invariant_measure
 from .centres import limit_centres
 from .explicit import TRANSITION, ExplicitSolution, explicit_solution
@@ -194,8 +194,11 @@ class PlanarSleigh(SleighFields):
         11 samples and 65 us at 1001 on the machine of ``benchmarks/results.md``. ``method="numeric"`` integrates the
         EPS equations with the core engine (``options`` go to :func:`hydrosleigh.simulate.integrate`).
         """
-        if method == "exact" and not options and self._compiled_constants is not None:  # numba: one call
-            result = compiled_path.trajectory(self._compiled_constants, omega0, v10, t, phi0, x0, y0, engine)
+        if method == "exact" and not options and self._compiled_constants is not None:  # one call, either engine
+            constants = self._compiled_constants
+            result = compiled_path.trajectory(constants, omega0, v10, t, phi0, x0, y0, engine)
+            if result is None:
+                result = single_path.trajectory(constants, omega0, v10, t, phi0, x0, y0, engine)
             if result is not None:
                 return result
         t = time_grid(t)

@@ -13,15 +13,89 @@ import math
 
 import numpy as np
 
+from .._types import PlanarTrajectory
+from .._validate import _ordinary_grid, plain_initial_data
 from ..kernels import positions as kp
 from ..kernels import reaction as kr
 from ..kernels import sleigh as ks
 from . import quadrature as q
+from .drift_table import drift_table
+from .engine import runs_compiled
 
-__all__ = ["CHUNK", "applicable", "single_states"]
+__all__ = ["CHUNK", "FIELD_BLOCK", "TABLE_SAMPLES", "applicable", "single_states", "trajectory", "trajectory_of_block",
+           "uniform_fields"]
 
+TABLE_SAMPLES = 2048  # grids up to this size take the drift from the tensor's table (drift_table), larger ones
+# the Gauss panels of their own (whose evaluation at the samples is a matrix product, cheaper there)
 CHUNK = 16384  # samples per pass of the closed forms (a dozen temporaries of 128 kB: the L2 cache)
 _GRID_BLOCK = 8192  # samples per block of the grid check (64 kB: below malloc's mmap threshold)
+
+
+#: the columns of a one-call trajectory's ``(m, 13)`` column-major block: omega, v1, v2 (0), x, y, k, p1, p2, lambda,
+#: phi, t, the energy, the constraint residual (each field a contiguous column)
+FIELD_BLOCK = 13
+
+
+def trajectory_of_block(block: np.ndarray) -> PlanarTrajectory:
+    """The :class:`~hydrosleigh._types.PlanarTrajectory` whose fields are views of ``block`` (:data:`FIELD_BLOCK`
+    columns, the layout of :func:`hydrosleigh.kernels.samples.explicit_grid_fields`)."""
+    return PlanarTrajectory._of_fields(t=block[:, 10], xi=block[:, :3], mu=block[:, 5:8], multipliers=block[:, 8:9],
+                                       orientation=block[:, 9], position=block[:, 3:5], energy=block[:, 11],
+                                       constraint_residual=block[:, 12:], method="exact")
+
+
+def trajectory(constants: tuple, omega0, v10, t, phi0, x0, y0, engine) -> PlanarTrajectory | None:
+    """The NumPy engine's one-call trajectory: the exact :class:`~hydrosleigh._types.PlanarTrajectory` from
+    ``(omega0, v10, phi0, x0, y0)`` at ``t = 0``, sampled at ``t``, of the sleigh whose tensor gave ``constants``
+    (:func:`hydrosleigh.sleigh.compiled_path.kernel_constants`), when ``engine`` resolves to ``"numpy"``; else
+    ``None``. Raises nothing of its own.
+
+    It takes a float64 grid that passes :func:`hydrosleigh._validate.time_grid`'s checks (for a transition also
+    equally spaced, of a tensor with ``Z != 0``: :func:`applicable`), plain numbers
+    (:func:`~hydrosleigh._validate.plain_initial_data`) and data of finite energy, and computes what the general
+    path computes (:func:`~hydrosleigh.sleigh.explicit.explicit_solution`, then :func:`single_states` or
+    :func:`uniform_fields` into the arrays returned) without its wrappers. Everything else gets ``None`` and
+    takes the general path, which names any error."""
+    if not (type(t) is np.ndarray and t.dtype == np.float64 and t.ndim == 1 and t.size >= 2
+            and (engine == "numpy" or (engine == "auto" and not runs_compiled(engine, t.size, "trajectory")))):
+        return None
+    values = plain_initial_data(omega0, v10, phi0, x0, y0)
+    if values is None or not _ordinary_grid(t):
+        return None
+    omega0, v10, phi0, x0, y0 = values
+    J, L1, L2, M, Z, D, E, alpha, beta, c1, c2, energy_scale, physical = constants
+    block = np.empty((t.size, FIELD_BLOCK), order="F")
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        H, A, sigma, tau0, code = ks.explicit_constants(J, L1, L2, M, Z, D, E, omega0, v10, energy_scale)
+        H, A = float(H), float(A)
+        if not (math.isfinite(H) and math.isfinite(A)):
+            return None
+        if code == ks.TRANSITION:
+            if Z == 0.0 or not _equally_spaced(t):  # single_states' domain (applicable); uniform motions take any grid
+                return None
+            out = (block[:, 0], block[:, 1], block[:, 9], block[:, 3], block[:, 4])
+            single_states((A, float(tau0), float(sigma), alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0), t, physical,
+                          out, [block[:, 5 + k] for k in range(4)])
+        else:
+            block[:, 9] = uniform_fields(omega0, v10, phi0, x0, y0, t, physical, block[:, :2], block[:, 3:5],
+                                         block[:, 5:9])
+    block[:, 2] = 0.0
+    block[:, 10] = t
+    block[:, 11] = H
+    block[:, 12] = 0.0
+    return trajectory_of_block(block)
+
+
+def uniform_fields(omega0: float, v10: float, phi0: float, x0: float, y0: float, t: np.ndarray, physical, xi,
+                   position, momenta) -> np.ndarray:
+    """The motion with constant velocities (an equilibrium, rest, or every motion when ``L1 = Z = 0``):
+    ``omega, v1`` into ``xi`` ``(m, 2)``, ``x, y`` into ``position`` ``(m, 2)``
+    (:func:`~hydrosleigh.kernels.sleigh.uniform_motion`), the momenta and the multiplier (0) into ``momenta``
+    ``(m, 4)`` (:func:`~hydrosleigh.kernels.reaction.blade_fields` in the tensor of ``physical``); returns ``phi``."""
+    phi, position[:, 0], position[:, 1] = ks.uniform_motion(omega0, v10, t, phi0, x0, y0)
+    xi[:, 0], xi[:, 1] = omega0, v10
+    momenta[:] = kr.blade_fields(*physical[:3], 1.0, 0.0, physical[3], omega0, v10, 0.0, 0.0)
+    return phi
 
 
 def applicable(Z: float, t: np.ndarray) -> bool:
@@ -88,7 +162,11 @@ def single_states(constants, t: np.ndarray, physical, out=None, reaction_out=Non
             fields = kr.blade_fields(J, L2, M, A, sigma, root_D, omega[rows], v1[rows], sech, tanh)
             for target, values in zip(reaction_out, fields, strict=True):
                 target[rows] = values
-    drift = _drift(t, T, (A, tau0, alpha, beta, sigma_c1, sigma_c2, offset_phi))
+    table = drift_table(c1, alpha) if m <= TABLE_SAMPLES else None
+    if table is not None:
+        drift = table.drift(T, tau0, sigma, offset_phi)
+    else:
+        drift = _drift(t, T, (A, tau0, alpha, beta, sigma_c1, sigma_c2, offset_phi))
     offset, scale = ks.point_c(sigma, Z, L1, D)
     cx0, cy0 = ks.body_point(x0, y0, phi0, offset)
     for start in range(0, m, CHUNK):

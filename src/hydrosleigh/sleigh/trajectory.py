@@ -294,9 +294,7 @@ def exact_fields(sol, t, x0: float = 0.0, y0: float = 0.0, engine: str = "auto")
     physical = physical_constants(sol.inertia)
     xi, position, momenta, column = _field_block(t.size)
     if sol.regime != Regime.TRANSITION:
-        phi, position[:, 0], position[:, 1] = ks.uniform_motion(sol.omega0, sol.v10, t, sol.phi0, x0, y0)
-        xi[:, 0], xi[:, 1] = sol.omega0, sol.v10
-        momenta[:] = kr.blade_fields(*physical[:3], 1.0, 0.0, physical[3], sol.omega0, sol.v10, 0.0, 0.0)
+        phi = single_path.uniform_fields(sol.omega0, sol.v10, sol.phi0, x0, y0, t, physical, xi, position, momenta)
         return xi, momenta[:, :3], momenta[:, 3:], phi, position
     constants = sol.constants(x0, y0)
     classical = near_classical(sol.beta, sol.c2, constants[7], constants[8])
