@@ -72,17 +72,12 @@ class Integrand:
         if (isinstance(line, bool) and isinstance(sigma_c1, float) and isinstance(alpha, float)
                 and isinstance(offset_phi, float) and isinstance(beta, float) and isinstance(sigma_c2, float)):
             self.args, self.any_line = values, bool(line)
+            self.widths = np.full(1, kp.panel_width(alpha, sigma_c1))
             return
         k3 = lambda a: np.reshape(a, (-1, 1, 1))  # noqa: E731 - (n,) parameters against (n, P, K) nodes
         self.args = tuple(k3(a) for a in values)
         self.any_line = bool(np.any(line))
-
-    @functools.cached_property
-    def widths(self) -> np.ndarray:
-        """The largest panel width of each solution, ``(n,)`` (:func:`~hydrosleigh.kernels.positions.panel_width`;
-        computed when asked: callers that know their layout never do)."""
-        sigma_c1, alpha = self.args[0], self.args[1]
-        return np.reshape(kp.panel_width(alpha, sigma_c1), -1)
+        self.widths = np.reshape(kp.panel_width(alpha, sigma_c1), -1)
 
     def __call__(self, s):
         return np.stack(self.components(s))
@@ -117,10 +112,11 @@ def _panel_sums(values, half, weights):
     """``h`` times the products of the integrand's two components ``values`` (two ``(n, R, K)`` arrays, at each
     panel's nodes) with the columns of ``weights`` ``(K, w)``: ``(2, n, R, w)`` (a matrix product over every row
     of each component: no copy of them)."""
-    n, rows, K = values[0].shape
-    flat = np.empty((2, n, rows, weights.shape[1]))
-    for component, out in zip(values, flat, strict=True):
-        matmul(component.reshape(-1, K), weights, out=out.reshape(-1, weights.shape[1]))
+    (n, rows, K), w = values[0].shape, weights.shape[1]
+    flat = np.empty((2, n * rows, w))
+    matmul(values[0].reshape(-1, K), weights, out=flat[0])
+    matmul(values[1].reshape(-1, K), weights, out=flat[1])
+    flat = flat.reshape(2, n, rows, w)
     flat *= half[None, :, None, None]
     return flat
 
@@ -224,7 +220,9 @@ def running_integral_grid(integrand, T, step_T, tau, group: int, split: int):
     extra = (edge + part)[:, None] + part[:, None] * NODES  # (n, K)
     nodes, _ = _panel_nodes(T0, half, panels, extra, (at, first))
     values = integrand.components(nodes)  # (n, P + 1, K) each: row P at the extra nodes
-    at_extra = np.stack([component[:, panels] @ WEIGHTS for component in values])
+    at_extra = np.empty((2, n))
+    np.matmul(values[0][:, panels], WEIGHTS, out=at_extra[0])
+    np.matmul(values[1][:, panels], WEIGHTS, out=at_extra[1])
     flat = _panel_sums(values, half, _ANTIDERIVATIVE_TOTAL)  # (2, n, P + 1, K + 2): row P unused
     starts = _starts(flat[:, :, :panels, -1])
     at_tau = starts[:, np.arange(n), index] + part * at_extra
