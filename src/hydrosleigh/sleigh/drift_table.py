@@ -76,9 +76,10 @@ class DriftTable:
 
     def values(self, T: np.ndarray) -> np.ndarray:
         """``(Re F, Im F)`` at ``T`` (1-D, clamped to ``[-T_CUT, T_CUT]`` here), ``(2, m)``."""
-        T = kp.clamp(T)
-        panel = np.floor(T * (0.5 / self.half))  # exact: half is a power of two
-        np.clip(panel, -self.edges, self.edges - 1, out=panel)
+        if not (T.size and -kp.T_CUT <= T.min() and T.max() <= kp.T_CUT):  # two reductions: cheaper than a copy
+            T = kp.clamp(T)
+        panel = np.floor(T * (0.5 / self.half))  # exact: half is a power of two; >= -edges since T >= -T_CUT
+        np.minimum(panel, self.edges - 1, out=panel)  # T = T_CUT may be the right edge of the last panel
         local = (T - (2.0 * panel + 1.0) * self.half) * (1.0 / self.half)  # an exact difference (Sterbenz)
         panel += self.edges
         rows = self.coefficients.take(panel.astype(np.intp), axis=2)  # (degree + 1, 2, m)
