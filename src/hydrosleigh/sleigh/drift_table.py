@@ -50,12 +50,17 @@ PHASE_PER_HALF_WIDTH = 0.25  # radians of phi per half-width at most
 MAX_PANELS = 1 << 14  # a table is at most ~3 MB; tensors that would need more take the Gauss panels per call
 TRUNCATION = 2.0**-56  # Legendre coefficients below this fraction of max(1, max |F|) on every panel are dropped
 
-_NODES, _WEIGHTS = np.polynomial.legendre.leggauss(NODES_PER_PANEL)
-_ANTIDERIVATIVE = _antiderivative_matrix(_NODES, _WEIGHTS)  # (K + 1, K): node values -> Legendre coefficients
-# the monomial coefficients (in the local coordinate) of P_0 .. P_K, as the columns of a (K + 1, K + 1) matrix
-_LEGENDRE_TO_MONOMIAL = np.stack(
-    [np.pad(np.polynomial.legendre.leg2poly(np.eye(NODES_PER_PANEL + 1)[j]), (0, NODES_PER_PANEL + 1))[
-        :NODES_PER_PANEL + 1] for j in range(NODES_PER_PANEL + 1)], axis=1)
+
+
+@functools.cache
+def _rules() -> tuple:
+    """The nodes, node values -> Legendre coefficients of the antiderivative ``(K + 1, K)``, and the monomial
+    coefficients of ``P_0 .. P_K`` as columns ``(K + 1, K + 1)``: built at the first table, not at import."""
+    nodes, weights = np.polynomial.legendre.leggauss(NODES_PER_PANEL)
+    size = NODES_PER_PANEL + 1
+    to_monomial = np.stack([np.pad(np.polynomial.legendre.leg2poly(np.eye(size)[j]), (0, size))[:size]
+                            for j in range(size)], axis=1)
+    return nodes, _antiderivative_matrix(nodes, weights), to_monomial
 
 
 @dataclass(frozen=True)
@@ -116,10 +121,11 @@ def drift_table(c1: float, alpha: float) -> DriftTable | None:
     edges = math.ceil(kp.T_CUT / (2.0 * half))
     if 2 * edges > MAX_PANELS:
         return None
+    rule, antiderivative, to_monomial = _rules()
     centres = (2.0 * np.arange(-edges, edges) + 1.0) * half  # (P,): exact
-    nodes = centres[:, None] + half * _NODES  # (P, K)
+    nodes = centres[:, None] + half * rule  # (P, K)
     fx, fy = kp.c_integrand(nodes, c1, alpha, 0.0)
-    legendre = np.stack([fx, fy]) @ _ANTIDERIVATIVE.T  # (2, P, K + 1): int from the left edge, local units
+    legendre = np.stack([fx, fy]) @ antiderivative.T  # (2, P, K + 1): int from the left edge, local units
     legendre *= half
     totals = legendre.sum(axis=-1)  # the antiderivatives at +1 (P_k(1) = 1): each panel's integral
     left = _left_edges(totals, edges)
@@ -128,7 +134,7 @@ def drift_table(c1: float, alpha: float) -> DriftTable | None:
     # coefficients of P_k, which cancel in the sum but not once cut
     size = np.max(np.abs(legendre), axis=(0, 1))  # (K + 1,)
     degree = int(np.flatnonzero(size > TRUNCATION * max(float(np.max(np.abs(left))), 1.0))[-1])
-    monomial = legendre[..., :degree + 1] @ _LEGENDRE_TO_MONOMIAL[:degree + 1, :degree + 1].T  # (2, P, degree + 1)
+    monomial = legendre[..., :degree + 1] @ to_monomial[:degree + 1, :degree + 1].T  # (2, P, degree + 1)
     monomial[..., 0] += left
     coefficients = np.ascontiguousarray(monomial.transpose(2, 0, 1))
     coefficients.flags.writeable = False
