@@ -140,6 +140,20 @@ def test_one_call_path_is_the_general_path(omega0, v10, kind):
     assert not np.shares_memory(fast.t, t) and fast.method == "exact"  # the result owns its times
 
 
+@pytest.mark.parametrize("factor", [1e30, 3e-30])
+def test_one_call_path_of_a_scaled_tensor(factor):
+    # tensors are normalised by a power of two inside: the energy must be the given tensor's
+    sleigh = PlanarSleigh(PlanarInertia.from_matrix(factor * SLEIGHS["example"].matrix))
+    assert sleigh._compiled_constants[11] != 1.0  # the normalising scale (1 inside [2^-64, 2^64])
+    t = np.linspace(-20.0, 20.0, 81)
+    for data in ((0.3, -1.0), (0.0, 0.0)):
+        fast = sleigh.trajectory(*data, t, engine="numpy")
+        general = _general(sleigh, *data, t, engine="numpy")
+        for field in FIELDS:
+            assert np.array_equal(getattr(fast, field), getattr(general, field)), field
+        assert fast.energy[0] == pytest.approx(float(sleigh.energy(*data)), rel=1e-14, abs=0.0)
+
+
 def test_one_call_path_takes_equilibria_and_the_all_equilibria_tensor():
     inertia = SLEIGHS["turning"]
     sleigh = PlanarSleigh(inertia)
