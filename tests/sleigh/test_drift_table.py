@@ -209,3 +209,15 @@ def test_heading_offset_is_the_one_the_table_rotates_by():
     mp = [_mp_F(sol.sigma * sol.c1, sol.alpha, float(x)) - _mp_F(sol.sigma * sol.c1, sol.alpha, sol.tau0) for x in T]
     expected = np.array(mp) * complex(math.cos(offset), math.sin(offset))
     assert np.max(np.abs(drift[0] + 1j * drift[1] - expected)) < 2e-15  # tolerance: two table values, rotated
+
+
+@pytest.mark.parametrize("name", sorted(SLEIGHS))
+def test_ends_of_the_drift_curve_are_theorem_4_2_apart(name):
+    # the limit centres are C at T = -+inf: sqrt(D)/|Z| |F(inf) - F(-inf)| is eq. (25) (docs/theory.rst)
+    inertia = SLEIGHS[name]
+    n = inertia.normalised
+    D, _E, alpha, _beta, c1, _c2 = inertia.normalised_constants
+    ends = dt.drift_table(float(c1), float(alpha)).values(np.array([-40.0, 40.0]))
+    span = math.hypot(ends[0, 1] - ends[0, 0], ends[1, 1] - ends[1, 0])
+    expected = float(ks.center_distance(D, n.Z, alpha, c1))
+    assert math.sqrt(D) / abs(n.Z) * span == pytest.approx(expected, rel=1e-13)  # tolerance: F to 5e-16
