@@ -25,6 +25,10 @@ away and its phase turns by at most 1/4 radian per half-width, so the interpolat
 values at the edges are the panels' integrals summed outward from ``F(0) = 0``, with the rounding of each
 addition carried (a compensated prefix sum: over the ~2500 panels of a table a plain one would lose ~1e-14).
 
+Cost: about 1 ms to build for the example's tensor (15,000 integrand nodes), once per tensor (the last 8 are
+kept); a later trajectory of up to 2048 samples then costs one Horner evaluation of degree ~8 per sample. The
+build is deterministic: a trajectory has the same bits whether its table was built by this call or before.
+
 References
 ----------
 .. [1] Yu. N. Fedorov and L. C. Garcia-Naranjo, "The hydrodynamic Chaplygin sleigh",
