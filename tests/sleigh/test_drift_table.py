@@ -221,3 +221,18 @@ def test_ends_of_the_drift_curve_are_theorem_4_2_apart(name):
     span = math.hypot(ends[0, 1] - ends[0, 0], ends[1, 1] - ends[1, 0])
     expected = float(ks.center_distance(D, n.Z, alpha, c1))
     assert math.sqrt(D) / abs(n.Z) * span == pytest.approx(expected, rel=1e-13)  # tolerance: F to 5e-16
+
+
+def test_a_trajectory_does_not_depend_on_when_its_table_was_built():
+    # the table is a cache: built afresh (after eviction) it gives the same bits
+    sleigh = PlanarSleigh(SLEIGHS["turning"])
+    t = np.linspace(-10.0, 10.0, 101)
+    dt.drift_table.cache_clear()
+    first = sleigh.trajectory(0.3, -1.0, t, engine="numpy")
+    again = sleigh.trajectory(0.3, -1.0, t, engine="numpy")
+    for k in range(dt.drift_table.cache_info().maxsize + 1):  # evict it
+        dt.drift_table(0.5 + k, 1.0)
+    rebuilt = sleigh.trajectory(0.3, -1.0, t, engine="numpy")
+    for field in FIELDS:
+        assert np.array_equal(getattr(first, field), getattr(again, field))
+        assert np.array_equal(getattr(first, field), getattr(rebuilt, field))
