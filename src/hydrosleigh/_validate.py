@@ -20,7 +20,8 @@ from .errors import HydrosleighError, InertiaError
 
 __all__ = ["MAX_MAGNITUDE", "TOO_LARGE", "ROTATION_TOLERANCE", "finite_float", "real_array", "finite_array",
            "finite_vector", "time_grid", "symmetric_positive_definite", "rotation_matrix", "check_options",
-           "checked_options", "as_sequence", "SUBNORMAL", "SMALLEST_NORMAL", "subnormal", "plain_initial_data"]
+           "checked_options", "as_sequence", "SUBNORMAL", "SMALLEST_NORMAL", "subnormal", "plain_initial_data",
+           "ordinary_grid"]
 
 # Inputs beyond this magnitude are refused: products of a few of them (E = J Z^2, the energy times E, ...)
 # would overflow float64, and no physical sleigh needs them in any consistent units.
@@ -133,14 +134,14 @@ def time_grid(value, name: str = "t") -> np.ndarray:
     whose nonzero times and steps are normal floats (a subnormal step has no usable relative precision)."""
     if type(value) is np.ndarray and value.dtype == np.float64 and value.ndim == 1 and value.size:
         t = value.copy()  # the common case without real_array's conversions (the same copy)
-        if _ordinary_grid(t):
+        if ordinary_grid(t):
             return t
     t = real_array(value, name)
     if t.ndim == 0:
         t = t.reshape(1)
     if t.ndim != 1 or t.size == 0:
         raise HydrosleighError(f"{name} must be a non-empty 1-D array of times")
-    if _ordinary_grid(t):
+    if ordinary_grid(t):
         return t
     magnitude = np.abs(t)
     largest = float(magnitude.max())  # NaN if any is NaN: one pass for finiteness and size
@@ -157,10 +158,10 @@ def time_grid(value, name: str = "t") -> np.ndarray:
     return t
 
 
-_STEP_BLOCK = 8192  # steps per block of _ordinary_grid (64 kB: below malloc's mmap threshold)
+_STEP_BLOCK = 8192  # steps per block of ordinary_grid (64 kB: below malloc's mmap threshold)
 
 
-def _ordinary_grid(t: np.ndarray) -> bool:
+def ordinary_grid(t: np.ndarray) -> bool:
     """Whether the non-empty 1-D ``t`` passes every check of :func:`time_grid`, from one pass over its steps
     (``False`` sends it through the checks that name what is wrong).
 

@@ -20,7 +20,7 @@ from hypothesis import strategies as st
 
 from hydrosleigh import PlanarInertia, PlanarSleigh
 from hydrosleigh._types import PlanarTrajectory
-from hydrosleigh._validate import MAX_MAGNITUDE, _ordinary_grid, time_grid
+from hydrosleigh._validate import MAX_MAGNITUDE, ordinary_grid, time_grid
 from hydrosleigh.errors import HydrosleighError
 from hydrosleigh.sleigh.trajectory import exact_state
 
@@ -53,7 +53,7 @@ EDGE_GRIDS = [[0.0], [TINY / 2], [-TINY / 2], [TINY], [-TINY, 0.0, TINY], [-TINY
 @pytest.mark.parametrize("t", EDGE_GRIDS, ids=range(len(EDGE_GRIDS)))
 def test_one_pass_grid_check_is_the_full_checks(t):
     t = np.array(t, dtype=np.float64)
-    assert _ordinary_grid(t) == _accepted(t)
+    assert ordinary_grid(t) == _accepted(t)
     if _accepted(t):
         out = time_grid(t)
         assert np.array_equal(out, t) and out is not t
@@ -68,8 +68,8 @@ def test_one_pass_grid_check_is_the_full_checks(t):
        st.lists(st.booleans(), min_size=6, max_size=6))
 def test_one_pass_grid_check_on_generated_grids(values, negative):
     t = np.array([-v if s else v for v, s in zip(values, negative, strict=False)], dtype=np.float64)
-    assert _ordinary_grid(t) == _accepted(t)
-    assert _ordinary_grid(np.sort(t)) == _accepted(np.sort(t))
+    assert ordinary_grid(t) == _accepted(t)
+    assert ordinary_grid(np.sort(t)) == _accepted(np.sort(t))
 
 
 def _grids(sol):

@@ -44,7 +44,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..kernels import positions as kp
-from .quadrature import _antiderivative_matrix
+from .quadrature import antiderivative_matrix
 
 __all__ = ["MAX_HALF_WIDTH", "MAX_PANELS", "NODES_PER_PANEL", "DriftTable", "drift_table"]
 
@@ -64,7 +64,7 @@ def _rules() -> tuple:
     size = NODES_PER_PANEL + 1
     to_monomial = np.stack([np.pad(np.polynomial.legendre.leg2poly(np.eye(size)[j]), (0, size))[:size]
                             for j in range(size)], axis=1)
-    return nodes, _antiderivative_matrix(nodes, weights), to_monomial
+    return nodes, antiderivative_matrix(nodes, weights), to_monomial
 
 
 @dataclass(frozen=True)

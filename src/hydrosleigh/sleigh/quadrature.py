@@ -21,13 +21,13 @@ import numpy as np
 from .._threads import matmul
 from ..kernels import positions as kp
 
-__all__ = ["ANTIDERIVATIVE_T", "Integrand", "Layout", "choose_layout", "general_panels", "grid_plan",
-           "running_integral", "running_integral_general", "running_integral_grid"]
+__all__ = ["ANTIDERIVATIVE_T", "antiderivative_matrix", "Integrand", "Layout", "choose_layout", "general_panels",
+           "grid_plan", "running_integral", "running_integral_general", "running_integral_grid"]
 
 NODES, WEIGHTS = np.polynomial.legendre.leggauss(kp.GAUSS_ORDER)
 
 
-def _antiderivative_matrix(nodes: np.ndarray, weights: np.ndarray) -> np.ndarray:
+def antiderivative_matrix(nodes: np.ndarray, weights: np.ndarray) -> np.ndarray:
     """Matrix ``Q`` (``(K+1) x K``): values at the ``K`` Gauss nodes on ``[-1, 1]`` -> Legendre
     coefficients of the antiderivative ``int_{-1}^x`` of their interpolating polynomial."""
     order = nodes.size
@@ -39,7 +39,7 @@ def _antiderivative_matrix(nodes: np.ndarray, weights: np.ndarray) -> np.ndarray
     return integrate @ to_coefficients
 
 
-ANTIDERIVATIVE_T = np.ascontiguousarray(_antiderivative_matrix(NODES, WEIGHTS).T)
+ANTIDERIVATIVE_T = np.ascontiguousarray(antiderivative_matrix(NODES, WEIGHTS).T)
 # with a last column of row sums: the antiderivative at +1 (P_k(1) = 1)
 _ANTIDERIVATIVE_TOTAL = np.concatenate([ANTIDERIVATIVE_T, ANTIDERIVATIVE_T.sum(axis=1, keepdims=True)], axis=1)
 

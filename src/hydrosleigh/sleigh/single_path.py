@@ -14,7 +14,7 @@ import math
 import numpy as np
 
 from .._types import PlanarTrajectory
-from .._validate import _ordinary_grid, plain_initial_data
+from .._validate import ordinary_grid, plain_initial_data
 from ..kernels import positions as kp
 from ..kernels import reaction as kr
 from ..kernels import sleigh as ks
@@ -60,7 +60,7 @@ def trajectory(constants: tuple, omega0, v10, t, phi0, x0, y0, engine) -> Planar
             and (engine == "numpy" or (engine == "auto" and not runs_compiled(engine, t.size, "trajectory")))):
         return None
     values = plain_initial_data(omega0, v10, phi0, x0, y0)
-    if values is None or not _ordinary_grid(t):
+    if values is None or not ordinary_grid(t):
         return None
     omega0, v10, phi0, x0, y0 = values
     J, L1, L2, M, Z, D, E, alpha, beta, c1, c2, energy_scale, physical = constants
