@@ -32,7 +32,6 @@ from ._validate import time_grid
 from .errors import HydrosleighError
 from .kernels import sleigh as ks
 from .kernels.positions import panel_width
-from .sleigh import PlanarInertia, PlanarSleigh
 from .sleigh import validation as v
 from .sleigh.asymptotics import ASYMPTOTIC_NAMES, check_scale
 from .sleigh.centres import limit_centres
@@ -41,7 +40,7 @@ from .sleigh.planar_inertia import check_line_energy
 from .sleigh.records import Regime, SolutionArrays
 from .sleigh.trajectory import transition_states
 
-__all__ = ["ASYMPTOTIC_FIELDS", "INITIAL_FIELDS", "MAX_OUTPUT_BYTES", "REGIMES", "ROTATION_CODES", "warm_cache",
+__all__ = ["ASYMPTOTIC_FIELDS", "INITIAL_FIELDS", "MAX_OUTPUT_BYTES", "REGIMES", "ROTATION_CODES",
            "BatchTrajectories", "asymptotics", "inertia_components", "iter_trajectories", "trajectories"]
 
 # regime codes of BatchTrajectories.regime, in the order of REGIMES (Regime.code)
@@ -393,34 +392,3 @@ def asymptotics(inertias, omega0=None, v10=None, phi0=0.0, x0=0.0, y0=0.0, *, en
     for k, name in enumerate(INITIAL_FIELDS[5:]):
         out[name] = centres[k]
     return out
-
-
-def warm_cache() -> float:
-    """Compile every kernel of the numba engine (or load it from numba's on-disk cache) by running each batch
-    path once on a few cases: asymptotics with and without initial data and with circulation, trajectories on
-    a uniform and on a general grid, and one sleigh's trajectory on both grids. Run once after installing
-    (``hydrosleigh warm-cache``) so that the first compiled call of a session loads the cache instead of
-    compiling (about 20 s on a shared 2-core machine).
-    Returns the seconds it took.
-
-    Raises
-    ------
-    OptionalDependencyError
-        Without numba (the ``[fast]`` extra).
-    """
-    import time
-
-    started = time.perf_counter()
-    select_engine("numba", 0)
-    inertias = np.array([[[2.0, -0.3, 0.4], [-0.3, 3.0, 0.5], [0.4, 0.5, 4.0]],
-                         [[2.0, -0.3, 0.4], [-0.3, 3.0, 0.0], [0.4, 0.0, 4.0]]])
-    omega0, v10 = np.array([0.3, -1.0]), np.array([-1.0, 2.0])
-    asymptotics(inertias, engine="numba")
-    asymptotics(inertias, omega0, v10, engine="numba")
-    asymptotics(inertias, omega0, v10, engine="numba", circulation=0.1)
-    trajectories(inertias, omega0, v10, np.linspace(-2.0, 2.0, 21), engine="numba")
-    trajectories(inertias, omega0, v10, np.array([-3.0, -0.5, 0.0, 0.25, 4.0]), engine="numba")
-    sleigh = PlanarSleigh(PlanarInertia.from_matrix(inertias[0]))  # the single case's own Python around the loop
-    sleigh.trajectory(0.3, -1.0, np.linspace(-2.0, 2.0, 21), engine="numba")
-    sleigh.trajectory(0.3, -1.0, np.array([-3.0, -0.5, 0.0, 0.25, 4.0]), engine="numba")
-    return time.perf_counter() - started
