@@ -191,8 +191,11 @@ class PlanarSleigh(SleighFields):
         length scale), with the momenta and the multiplier in closed form (:mod:`hydrosleigh.kernels.reaction`);
         ``engine`` selects its backend (:mod:`hydrosleigh.sleigh.engine`); with ``engine="numba"`` a trajectory
         on an equally spaced grid is one compiled call (:mod:`hydrosleigh.sleigh.compiled_path`), about 12 us at
-        11 samples and 65 us at 1001 on the machine of ``benchmarks/results.md``. ``method="numeric"`` integrates the
-        EPS equations with the core engine (``options`` go to :func:`hydrosleigh.simulate.integrate`).
+        11 samples and 65 us at 1001 on the machine of ``benchmarks/results.md``; with NumPy it is one call too
+        (:func:`hydrosleigh.sleigh.single_path.trajectory`), taking the drift of C from the sleigh's table up to
+        2048 samples (:mod:`hydrosleigh.sleigh.drift_table`, built at the first trajectory): about 100 us at 11
+        samples and 165 us at 1001. ``method="numeric"`` integrates the EPS equations with the core engine
+        (``options`` go to :func:`hydrosleigh.simulate.integrate`).
         """
         if method == "exact" and not options and self._compiled_constants is not None:  # one call, either engine
             constants = self._compiled_constants
