@@ -70,7 +70,7 @@ def run() -> list[dict]:
         import numba  # noqa: F401
     except ImportError:
         return rows
-    fresh("from hydrosleigh.batch import warm_cache; warm_cache()", rounds=1)
+    fresh("from hydrosleigh.cli.warm_cache import warm_cache; warm_cache()", rounds=1)
     warm_s = fresh(FIRST_CALL, rounds=3)
     with tempfile.TemporaryDirectory() as empty:
         cold_s = fresh(FIRST_CALL, rounds=1, env={"NUMBA_CACHE_DIR": empty})
