@@ -24,7 +24,7 @@ its monomial form for a Horner evaluation.
 away and its phase turns by at most 1/4 radian per half-width, so the interpolation error is ~1e-20. The
 values at the edges are the panels' integrals summed outward from ``F(0) = 0``, with the rounding of each
 addition carried (a compensated prefix sum: with a plain one the example's table, 1280 panels, is 5.1e-15 off
-mpmath at |T| ~ 20-40 instead of 2.5e-16).
+mpmath at ``|T|`` of 20 to 40 instead of 2.5e-16).
 
 Cost: about 1 ms to build for the example's tensor (15,000 integrand nodes), once per tensor (the last 8 are
 kept); a later trajectory of up to 2048 samples then costs one Horner evaluation of degree ~8 per sample. The
