@@ -236,3 +236,27 @@ def test_a_trajectory_does_not_depend_on_when_its_table_was_built():
     for field in FIELDS:
         assert np.array_equal(getattr(first, field), getattr(again, field))
         assert np.array_equal(getattr(first, field), getattr(rebuilt, field))
+
+
+def test_gauss_panels_are_accurate_between_their_edges():
+    # Panels 1.5 wide (half-width 0.75 against the poles of sech at +-i pi/2) made the running integral 2.8e-14
+    # off between the panel edges, and the positions of this slowly turning sleigh 3.7e-14 off with both
+    # engines; at most 1 wide, as the table is, 1e-15 and 2e-15. The Gauss-panel drift against mpmath, and the
+    # compiled engine's positions against the table's (5e-16 off mpmath on this case)
+    sleigh = PlanarSleigh(SLEIGHS["turning"])
+    sol = sleigh.solution(-0.004, -0.30)
+    t = np.linspace(0.0, 7.0, 64)
+    T = sol.A * t + sol.tau0
+    sigma_c1 = sol.sigma * sol.c1
+    offset = float(ks.heading_offset(sol.tau0, sigma_c1, sol.alpha, 0.0))
+    drift = single_path._drift(t, T, (sol.A, sol.tau0, sol.alpha, sol.beta, sigma_c1, sol.sigma * sol.c2, offset))
+    rotation = complex(math.cos(offset), math.sin(offset))
+    for k in range(0, 64, 3):
+        expected = sol.sigma * rotation * (_mp_F(sigma_c1 * sol.sigma, sol.alpha, sol.sigma * float(T[k]))
+                                           - _mp_F(sigma_c1 * sol.sigma, sol.alpha, sol.sigma * sol.tau0))
+        assert abs(complex(drift[0, k], drift[1, k]) - expected) < 3e-15  # tolerance: a few ulp of |drift| <~ 1
+    table = sleigh.trajectory(-0.004, -0.30, t, engine="numpy")
+    pytest.importorskip("numba", reason="numba (the [fast] extra) is not installed")
+    compiled = sleigh.trajectory(-0.004, -0.30, t, engine="numba")
+    radius = max(1.0, abs(sleigh.inertia.L1 / sleigh.inertia.Z))
+    assert np.max(np.abs(compiled.position - table.position)) < 5e-15 * radius

@@ -33,7 +33,7 @@ __all__ = ["T_CUT", "GAUSS_ORDER", "MAX_PANEL_WIDTH", "PHASE_PER_PANEL", "GRID_R
 
 T_CUT = 40.0  # sech(40) = 8.5e-18
 GAUSS_ORDER = 20
-MAX_PANEL_WIDTH = 1.5  # in T: half-width 0.75 against the poles of sech at +-i pi/2 (error ~4.4^-20)
+MAX_PANEL_WIDTH = 1.0  # in T: half-width 0.5 against the poles of sech at +-i pi/2 (interpolation error ~6.4^-20)
 PHASE_PER_PANEL = 3.0  # radians of phi per panel at most (20 nodes resolve it to ~1e-15)
 GRID_RTOL = 16.0 * 2.220446049250313e-16  # a uniform grid to this relative rounding
 
@@ -47,7 +47,12 @@ def clamp(x):
 @jit
 def panel_width(alpha, sigma_c1):
     """Largest panel width in ``T``: ``MAX_PANEL_WIDTH`` (the poles of ``sech`` at ``+-i pi/2``), and at most
-    ``PHASE_PER_PANEL`` radians of ``phi`` (``|phi'(T)| <= |alpha| + |c1|``)."""
+    ``PHASE_PER_PANEL`` radians of ``phi`` (``|phi'(T)| <= |alpha| + |c1|``).
+
+    The running integral between a panel's edges is the antiderivative of the 20-node interpolant, whose error
+    goes like ``rho^-20`` for the Bernstein ellipse ``rho`` that the poles allow (the Gauss sum over the whole
+    panel goes like ``rho^-40``). At half-width 0.75 that is ``4.4^-20 ~ 1e-13``: the drift of a slowly turning
+    sleigh was 2.8e-14 off between the edges near ``T = 0``. At half-width 0.5, ``6.4^-20 ~ 6e-17``."""
     return MAX_PANEL_WIDTH / np.maximum(1.0, MAX_PANEL_WIDTH * (np.abs(alpha) + np.abs(sigma_c1)) / PHASE_PER_PANEL)
 
 
