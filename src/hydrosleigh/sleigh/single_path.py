@@ -22,8 +22,8 @@ from . import quadrature as q
 from .drift_table import drift_table
 from .engine import runs_compiled
 
-__all__ = ["CHUNK", "FIELD_BLOCK", "TABLE_SAMPLES", "applicable", "single_states", "trajectory", "trajectory_of_block",
-           "uniform_fields"]
+__all__ = ["CHUNK", "ENERGY", "FIELD_BLOCK", "MOMENTA", "PHI", "POSITION", "RESIDUAL", "TABLE_SAMPLES", "TIMES",
+           "XI", "applicable", "single_states", "trajectory", "trajectory_of_block", "uniform_fields"]
 
 TABLE_SAMPLES = 2048  # grids up to this size take the drift from the tensor's table (drift_table), larger ones
 # the Gauss panels of their own (whose evaluation at the samples is a matrix product, cheaper there)
@@ -31,17 +31,22 @@ CHUNK = 16384  # samples per pass of the closed forms (a dozen temporaries of 12
 _GRID_BLOCK = 8192  # samples per block of the grid check (64 kB: below malloc's mmap threshold)
 
 
-#: the columns of a one-call trajectory's ``(m, 13)`` column-major block: omega, v1, v2 (0), x, y, k, p1, p2, lambda,
-#: phi, t, the energy, the constraint residual (each field a contiguous column)
+#: the columns of a trajectory's column-major field block (each field a contiguous column): ``xi`` (omega, v1,
+#: v2 = 0), the position, the momenta and the multiplier (k, p1, p2, lambda), phi; then, in the one-call paths'
+#: ``(m, FIELD_BLOCK)`` block, t, the energy and the constraint residual. The rows of
+#: :func:`hydrosleigh.kernels.samples.explicit_grid_fields` follow the same order.
+XI, POSITION, MOMENTA, PHI, TIMES, ENERGY, RESIDUAL = slice(0, 3), slice(3, 5), slice(5, 9), 9, 10, 11, slice(12, 13)
 FIELD_BLOCK = 13
 
 
 def trajectory_of_block(block: np.ndarray) -> PlanarTrajectory:
     """The :class:`~hydrosleigh._types.PlanarTrajectory` whose fields are views of ``block`` (:data:`FIELD_BLOCK`
     columns, the layout of :func:`hydrosleigh.kernels.samples.explicit_grid_fields`)."""
-    return PlanarTrajectory._of_fields(t=block[:, 10], xi=block[:, :3], mu=block[:, 5:8], multipliers=block[:, 8:9],
-                                       orientation=block[:, 9], position=block[:, 3:5], energy=block[:, 11],
-                                       constraint_residual=block[:, 12:], method="exact")
+    momenta = block[:, MOMENTA]
+    return PlanarTrajectory._of_fields(t=block[:, TIMES], xi=block[:, XI], mu=momenta[:, :3],
+                                       multipliers=momenta[:, 3:], orientation=block[:, PHI],
+                                       position=block[:, POSITION], energy=block[:, ENERGY],
+                                       constraint_residual=block[:, RESIDUAL], method="exact")
 
 
 def trajectory(constants: tuple, omega0, v10, t, phi0, x0, y0, engine) -> PlanarTrajectory | None:
@@ -65,6 +70,7 @@ def trajectory(constants: tuple, omega0, v10, t, phi0, x0, y0, engine) -> Planar
     omega0, v10, phi0, x0, y0 = values
     J, L1, L2, M, Z, D, E, alpha, beta, c1, c2, energy_scale, physical = constants
     block = np.empty((t.size, FIELD_BLOCK), order="F")
+    xi, position, momenta = block[:, XI], block[:, POSITION], block[:, MOMENTA]
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         H, A, sigma, tau0, code = ks.explicit_constants(J, L1, L2, M, Z, D, E, omega0, v10, energy_scale)
         H, A = float(H), float(A)
@@ -73,23 +79,22 @@ def trajectory(constants: tuple, omega0, v10, t, phi0, x0, y0, engine) -> Planar
         if code == ks.TRANSITION:
             if Z == 0.0 or not _equally_spaced(t):  # single_states' domain (applicable); uniform motions take any grid
                 return None
-            out = (block[:, 0], block[:, 1], block[:, 9], block[:, 3], block[:, 4])
+            out = (xi[:, 0], xi[:, 1], block[:, PHI], position[:, 0], position[:, 1])
             single_states((A, float(tau0), float(sigma), alpha, beta, c1, c2, Z, L1, D, phi0, x0, y0), t, physical,
-                          out, [block[:, 5 + k] for k in range(4)])
+                          out, [momenta[:, k] for k in range(4)])
         else:
-            block[:, 9] = uniform_fields(omega0, v10, phi0, x0, y0, t, physical, block[:, :2], block[:, 3:5],
-                                         block[:, 5:9])
-    block[:, 2] = 0.0
-    block[:, 10] = t
-    block[:, 11] = H
-    block[:, 12] = 0.0
+            block[:, PHI] = uniform_fields(omega0, v10, phi0, x0, y0, t, physical, xi, position, momenta)
+    xi[:, 2] = 0.0
+    block[:, TIMES] = t
+    block[:, ENERGY] = H
+    block[:, RESIDUAL] = 0.0
     return trajectory_of_block(block)
 
 
 def uniform_fields(omega0: float, v10: float, phi0: float, x0: float, y0: float, t: np.ndarray, physical, xi,
                    position, momenta) -> np.ndarray:
     """The motion with constant velocities (an equilibrium, rest, or every motion when ``L1 = Z = 0``):
-    ``omega, v1`` into ``xi`` ``(m, 2)``, ``x, y`` into ``position`` ``(m, 2)``
+    ``omega, v1`` into the first two columns of ``xi``, ``x, y`` into ``position`` ``(m, 2)``
     (:func:`~hydrosleigh.kernels.sleigh.uniform_motion`), the momenta and the multiplier (0) into ``momenta``
     ``(m, 4)`` (:func:`~hydrosleigh.kernels.reaction.blade_fields` in the tensor of ``physical``); returns ``phi``."""
     phi, position[:, 0], position[:, 1] = ks.uniform_motion(omega0, v10, t, phi0, x0, y0)

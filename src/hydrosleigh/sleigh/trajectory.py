@@ -340,10 +340,10 @@ def _field_block(m: int):
     # and the single case uses the batch path's compiled signature (a strided one would be compiled again);
     # one block for all: one fresh mapping (huge pages from 4 MB), not four, so far fewer page faults at 1e5
     # samples and more (the fields keep the block alive together, as the trajectory does)
-    block = np.empty((m, 10), order="F")
-    xi = block[:, :3]
+    block = np.empty((m, single_path.PHI + 1), order="F")  # the one-call paths' columns, up to phi
+    xi = block[:, single_path.XI]
     xi[:, 2] = 0.0
-    return xi, block[:, 3:5], block[:, 5:9], block[:, 9]
+    return xi, block[:, single_path.POSITION], block[:, single_path.MOMENTA], block[:, single_path.PHI]
 
 
 def _numpy_reaction(sol: SolutionArrays, t: np.ndarray, physical):
