@@ -144,7 +144,7 @@ def test_one_call_path_is_the_general_path(omega0, v10, kind):
 def test_one_call_path_of_a_scaled_tensor(factor):
     # tensors are normalised by a power of two inside: the energy must be the given tensor's
     sleigh = PlanarSleigh(PlanarInertia.from_matrix(factor * SLEIGHS["example"].matrix))
-    assert sleigh._compiled_constants[11] != 1.0  # the normalising scale (1 inside [2^-64, 2^64])
+    assert sleigh._one_call_constants[11] != 1.0  # the normalising scale (1 inside [2^-64, 2^64])
     t = np.linspace(-20.0, 20.0, 81)
     for data in ((0.3, -1.0), (0.0, 0.0)):
         fast = sleigh.trajectory(*data, t, engine="numpy")
@@ -162,7 +162,7 @@ def test_one_call_path_takes_equilibria_and_the_all_equilibria_tensor():
     t = np.linspace(-5.0, 5.0, 21) ** 3  # any grid: uniform motions need no equal spacing
     for sl, data in ((sleigh, on_line), (free, (0.3, -1.0))):
         assert sl.solution(*data).regime != "transition"
-        assert single_path.trajectory(sl._compiled_constants, *data, t, 0.1, 0.0, 0.0, "numpy") is not None
+        assert single_path.trajectory(sl._one_call_constants, *data, t, 0.1, 0.0, 0.0, "numpy") is not None
         fast, general = sl.trajectory(*data, t, 0.1, engine="numpy"), _general(sl, *data, t, 0.1, engine="numpy")
         for field in FIELDS:
             assert np.array_equal(getattr(fast, field), getattr(general, field)), field
@@ -170,7 +170,7 @@ def test_one_call_path_takes_equilibria_and_the_all_equilibria_tensor():
 
 def test_one_call_path_declines_what_it_does_not_take():
     sleigh = PlanarSleigh(SLEIGHS["example"])
-    constants, t = sleigh._compiled_constants, np.linspace(-3.0, 3.0, 31)
+    constants, t = sleigh._one_call_constants, np.linspace(-3.0, 3.0, 31)
     take = single_path.trajectory
     assert take(constants, 0.3, -1.0, t, 0.0, 0.0, 0.0, "numpy") is not None
     assert take(constants, 0.3, -1.0, t, 0.0, 0.0, 0.0, "auto") is not None  # auto: NumPy for this work
@@ -183,7 +183,7 @@ def test_one_call_path_declines_what_it_does_not_take():
     for bad in (math.nan, math.inf, 1e300, 5e-324, True, "1", np.float32(0.3)):
         assert take(constants, bad, -1.0, t, 0.0, 0.0, 0.0, "numpy") is None
     classical = PlanarSleigh(PlanarInertia(J=5.0, L1=1.5, L2=0.9, M=6.1, N=14.2, Z=0.0))
-    assert take(classical._compiled_constants, 0.3, -1.0, t, 0.0, 0.0, 0.0, "numpy") is None  # Z = 0
+    assert take(classical._one_call_constants, 0.3, -1.0, t, 0.0, 0.0, 0.0, "numpy") is None  # Z = 0
 
 
 @pytest.mark.parametrize(("args", "message"), [

@@ -39,7 +39,8 @@ __all__ = ["kernel_constants", "trajectory"]
 def kernel_constants(inertia) -> tuple | None:
     """The arguments of :func:`~hydrosleigh.kernels.samples.explicit_grid_fields` that depend on the tensor only
     (a :class:`~hydrosleigh.sleigh.planar_inertia.PlanarInertia`), or ``None`` for a near-classical tensor,
-    which the general path takes (computed once per sleigh)."""
+    which the general path takes (computed once per sleigh). The NumPy one-call path,
+    :func:`hydrosleigh.sleigh.single_path.trajectory`, takes the same tuple."""
     n = inertia.normalised
     D, E, alpha, beta, c1, c2 = inertia.normalised_constants
     if near_classical(beta, c2, n.Z, n.L1):

@@ -56,7 +56,6 @@ MAX_PANELS = 1 << 14  # a table is at most ~3 MB; tensors that would need more t
 TRUNCATION = 2.0**-56  # Legendre coefficients below this fraction of max(1, max |F|) on every panel are dropped
 
 
-
 @functools.cache
 def _rules() -> tuple:
     """The nodes, node values -> Legendre coefficients of the antiderivative ``(K + 1, K)``, and the monomial

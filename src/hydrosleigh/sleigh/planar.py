@@ -178,9 +178,11 @@ class PlanarSleigh(SleighFields):
         return system.with_forces(GyroscopicForce(circulation.gyroscopic_matrix(self.kappa, *self.conformal_center)))
 
     @functools.cached_property
-    def _compiled_constants(self) -> tuple | None:
-        """The tensor's arguments of the compiled one-call trajectory (:mod:`hydrosleigh.sleigh.compiled_path`),
-        or ``None`` where that path does not apply (circulation, near-classical tensors)."""
+    def _one_call_constants(self) -> tuple | None:
+        """The tensor's arguments of the one-call trajectories of both engines
+        (:func:`hydrosleigh.sleigh.compiled_path.kernel_constants`, taken by :mod:`~hydrosleigh.sleigh.compiled_path`
+        and :func:`hydrosleigh.sleigh.single_path.trajectory`), or ``None`` where they do not apply (circulation,
+        near-classical tensors)."""
         return compiled_path.kernel_constants(self.inertia) if self.kappa == 0.0 else None
 
     def trajectory(self, omega0, v10, t, phi0=0.0, x0=0.0, y0=0.0, method="exact", *, engine="auto",
@@ -197,8 +199,8 @@ class PlanarSleigh(SleighFields):
         samples and 165 us at 1001. ``method="numeric"`` integrates the EPS equations with the core engine
         (``options`` go to :func:`hydrosleigh.simulate.integrate`).
         """
-        if method == "exact" and not options and self._compiled_constants is not None:  # one call, either engine
-            constants = self._compiled_constants
+        if method == "exact" and not options and self._one_call_constants is not None:  # one call, either engine
+            constants = self._one_call_constants
             result = compiled_path.trajectory(constants, omega0, v10, t, phi0, x0, y0, engine)
             if result is None:
                 result = single_path.trajectory(constants, omega0, v10, t, phi0, x0, y0, engine)
